@@ -1,0 +1,66 @@
+# grainfrac: discrete-element engine for the fracture of brittle grains (C++20).
+# Sources are collected per folder so that a new file needs no edit here.
+cmake_minimum_required(VERSION 3.20)
+project(grainfrac VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(GRAINFRAC_NATIVE "Tune for the build machine (-march=native)" ON)
+option(GRAINFRAC_BENCH "Build the Google Benchmark kernels" ON)
+
+# Determinism contract: no FP contraction, no fast-math (see README "Determinism").
+add_compile_options(-Wall -Wextra -Werror=vla -ffp-contract=off -fno-fast-math)
+if(GRAINFRAC_NATIVE)
+  add_compile_options(-march=native)
+endif()
+if(CMAKE_CXX_FLAGS MATCHES "fast-math")
+  message(FATAL_ERROR "grainfrac must not be built with -ffast-math (breaks determinism and IEEE checks)")
+endif()
+
+list(APPEND CMAKE_MODULE_PATH /usr/lib/x86_64-linux-gnu/cmake/OpenVDB /usr/lib/cmake/OpenVDB)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(TBB REQUIRED)
+find_package(OpenVDB REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(Catch2 REQUIRED)
+
+file(GLOB GRAINFRAC_LIB_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_SOURCE_DIR}/ecs/*.cpp
+  ${CMAKE_SOURCE_DIR}/kernels/*.cpp
+  ${CMAKE_SOURCE_DIR}/scenes/*.cpp
+  ${CMAKE_SOURCE_DIR}/tools/lib/*.cpp)
+add_library(grainfrac_core STATIC ${GRAINFRAC_LIB_SOURCES})
+target_include_directories(grainfrac_core PUBLIC ${CMAKE_SOURCE_DIR})
+target_compile_definitions(grainfrac_core PUBLIC GRAINFRAC_VERSION="${PROJECT_VERSION}"
+  GRAINFRAC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_link_libraries(grainfrac_core PUBLIC Eigen3::Eigen TBB::tbb OpenVDB::openvdb
+  tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
+
+add_executable(grainfrac ${CMAKE_SOURCE_DIR}/tools/grainfrac_main.cpp)
+target_link_libraries(grainfrac PRIVATE grainfrac_core CLI11::CLI11)
+
+enable_testing()
+file(GLOB GRAINFRAC_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*.cpp)
+add_executable(grainfrac_tests ${GRAINFRAC_TEST_SOURCES})
+target_link_libraries(grainfrac_tests PRIVATE grainfrac_core Catch2::Catch2)
+target_compile_definitions(grainfrac_tests PRIVATE GRAINFRAC_BINARY="$<TARGET_FILE:grainfrac>")
+add_dependencies(grainfrac_tests grainfrac)
+include(Catch)
+catch_discover_tests(grainfrac_tests)
+
+if(GRAINFRAC_BENCH)
+  find_package(benchmark REQUIRED)
+  file(GLOB GRAINFRAC_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*.cpp)
+  foreach(src ${GRAINFRAC_BENCH_SOURCES})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    target_link_libraries(${name} PRIVATE grainfrac_core benchmark::benchmark)
+  endforeach()
+endif()

@@ -1,0 +1,38 @@
+// bonds.hpp: the parallel-bond table (PFC linearpbond, bpm-physics.md section 2).
+// Strengths and stiffnesses are per-bond columns so that scattered (Weibull), rate- or
+// temperature-dependent strengths are a change of data, not of code. A bond keeps its row after
+// breaking (state Tensile/Shear) so that bond indices stay valid for the life of a run.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "ecs/vec3.hpp"
+
+namespace gf {
+
+// PFC pb_state codes: 0 never bonded, 1 broken in tension, 2 broken in shear, 3 bonded.
+enum class BondState : uint8_t { None = 0, Tensile = 1, Shear = 2, Intact = 3 };
+
+struct BondTable {
+  std::vector<uint32_t> i, j;        // (n) dense particle indices, i < j
+  std::vector<BondState> state;      // (n)
+  std::vector<double> radius;        // (n) bond radius R_bar = lambda min(R1,R2), m   (eq. 2.1)
+  std::vector<double> area;          // (n) A_bar = pi R_bar^2, m^2
+  std::vector<double> inertia;       // (n) I_bar = pi R_bar^4 / 4, m^4
+  std::vector<double> polar;         // (n) J_bar = pi R_bar^4 / 2, m^4
+  std::vector<double> kn, ks;        // (n) bond normal / shear stiffness per area, Pa/m (eq. 2.2)
+  std::vector<double> tensile_strength;  // (n) sigma_c, Pa
+  std::vector<double> cohesion;          // (n) c_bar, Pa
+  std::vector<double> friction_angle;    // (n) phi_bar, rad
+  std::vector<double> moment_factor;     // (n) beta_bar (pb_mcf) in [0,1]
+  std::vector<double> normal_force;  // (n) F_bar_n, compression positive, N
+  std::vector<Vec3> shear_force;     // (n) F_bar_s on body 2, N
+  std::vector<double> twist_moment;  // (n) M_bar_t along the normal, N m
+  std::vector<Vec3> bend_moment;     // (n) M_bar_b (perpendicular to the normal), N m
+  std::vector<Vec3> normal;          // (n) last normal (history, for rotation)
+  std::vector<uint64_t> broke_step;  // (n) step at which the bond broke (valid if not Intact)
+
+  size_t size() const { return i.size(); }
+};
+
+}  // namespace gf

@@ -1,0 +1,44 @@
+// contacts.hpp: ball-ball and ball-wall contact tables (candidate pairs of the neighbour list).
+// A row exists for every candidate pair within the skin; it is active (carries force) when its
+// gap is at most the reference gap. History (shear force, last normal, reference gap) is carried
+// across neighbour-list rebuilds by merging on the sorted (i, j) key.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "ecs/vec3.hpp"
+
+namespace gf {
+
+// Contact laws selectable per contact (kernels/law_table.hpp lists their kernels).
+enum class ContactLaw : uint8_t { Linear = 0, SmoothJoint = 1 };
+
+struct ContactTable {
+  std::vector<uint32_t> i, j;        // (n) dense particle indices, i < j, rows sorted by (i, j)
+  std::vector<ContactLaw> law;       // (n) which law computes this contact
+  std::vector<double> kn, ks;        // (n) normal / shear stiffness, N/m (deformability, eq. 1.1)
+  std::vector<double> friction;      // (n) Coulomb coefficient mu
+  std::vector<double> ref_gap;       // (n) PFC rgap g_r, m: overlap delta = g_r - g
+  std::vector<Vec3> shear_force;     // (n) accumulated shear force on body 2, N (history)
+  std::vector<Vec3> normal;          // (n) contact normal of the last step (history, for rotation)
+  std::vector<uint32_t> joint;       // (n) joint-plane index for SmoothJoint, else kNoJoint
+  std::vector<double> normal_force;  // (n) normal force, compression positive, N (output)
+
+  size_t size() const { return i.size(); }
+};
+
+struct WallContactTable {
+  std::vector<uint32_t> ball, wall;  // (n) dense particle index, wall index; sorted by (ball, wall)
+  std::vector<double> kn, ks;        // (n) N/m; ball-facet deformability uses L = R_ball
+  std::vector<double> friction;      // (n)
+  std::vector<double> ref_gap;       // (n) m
+  std::vector<Vec3> shear_force;     // (n) shear force on the wall (body 2), N
+  std::vector<Vec3> normal;          // (n) last normal (ball centre towards facet)
+  std::vector<double> normal_force;  // (n) N, compression positive (output)
+
+  size_t size() const { return ball.size(); }
+};
+
+inline constexpr uint32_t kNoJoint = 0xffffffffu;
+
+}  // namespace gf

@@ -1,0 +1,26 @@
+// force_store.hpp: per-interaction force slots and the CSR incidence list that gathers them.
+// Phase 1 of a step writes each interaction's force into its own slot (no shared writes);
+// phase 2 sums, for every particle, its incident slots in ascending slot order. The sum order
+// is fixed by the data, not by the thread schedule, so forces are bitwise identical at any
+// thread count (performance.md section 3).
+//
+// Slot layout: [ball-ball contacts | bonds | ball-wall contacts].
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "ecs/vec3.hpp"
+
+namespace gf {
+
+struct ForceStore {
+  std::vector<Vec3> force;     // (slots) force on body 2 of the interaction, N (body 1 gets -force)
+  std::vector<Vec3> torque1;   // (slots) torque on body 1 about its centre, N m
+  std::vector<Vec3> torque2;   // (slots) torque on body 2 about its centre, N m
+  std::vector<uint32_t> offset;    // (particles + 1) CSR row starts into entry
+  std::vector<uint32_t> entry;     // (incidences) slot << 1 | side (0: body 1, 1: body 2)
+  size_t contact_begin = 0, bond_begin = 0, wall_begin = 0;
+  size_t slots() const { return force.size(); }
+};
+
+}  // namespace gf

@@ -1,0 +1,28 @@
+// joints.hpp: defect joint planes (smooth-joint flaws, bpm-physics.md section 3).
+// A joint plane is a point, a unit normal and an extent; contacts that cross it may be given
+// the smooth-joint law (joint-aligned stiffness, low friction, optional dilation).
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "ecs/vec3.hpp"
+
+namespace gf {
+
+enum class JointExtent : uint8_t { Infinite = 0, Disc = 1, Rectangle = 2 };
+
+struct JointPlaneTable {
+  std::vector<Vec3> point;          // (n) m
+  std::vector<Vec3> normal;         // (n) unit
+  std::vector<JointExtent> extent;  // (n)
+  std::vector<double> radius;       // (n) disc radius, m (Disc)
+  std::vector<Vec3> axis_u;         // (n) in-plane axis of a rectangle (unit)
+  std::vector<double> half_u, half_v;  // (n) rectangle half sizes along axis_u and n x axis_u, m
+  std::vector<double> kn, ks;       // (n) stiffness per area, Pa/m
+  std::vector<double> friction;     // (n)
+  std::vector<double> dilation;     // (n) dilation angle, rad
+
+  size_t size() const { return point.size(); }
+};
+
+}  // namespace gf

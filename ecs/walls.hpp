@@ -1,0 +1,27 @@
+// walls.hpp: planar walls (platens and confining walls), moved kinematically at a set velocity.
+// A wall is the half-space boundary {x : (x - point) . normal = 0}; balls live on the side the
+// normal points into. Walls are never integrated: their velocity is prescribed by the protocol.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "ecs/vec3.hpp"
+
+namespace gf {
+
+enum class WallKind : uint8_t { Platen = 0, Confining = 1 };
+
+struct WallTable {
+  std::vector<std::string> name;   // (n) e.g. "top", "bottom", "side0"
+  std::vector<WallKind> kind;      // (n)
+  std::vector<Vec3> point;         // (n) a point on the plane, m
+  std::vector<Vec3> normal;        // (n) unit normal pointing into the specimen side
+  std::vector<Vec3> velocity;      // (n) prescribed velocity, m/s
+  std::vector<Vec3> force;         // (n) resultant contact force exerted by balls on the wall, N
+  std::vector<double> friction;    // (n) ball-wall Coulomb coefficient
+
+  size_t size() const { return name.size(); }
+};
+
+}  // namespace gf

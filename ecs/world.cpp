@@ -1,0 +1,173 @@
+// world.cpp: row bookkeeping of the world: adding rows, permuting and removing particles while
+// keeping every particle reference (contacts, bonds, wall contacts) valid.
+#include "ecs/world.hpp"
+
+#include <algorithm>
+#include <numbers>
+#include <numeric>
+
+namespace gf {
+namespace {
+
+template <class T>
+void gather_rows(std::vector<T>& column, std::span<const uint32_t> keep) {
+  std::vector<T> out(keep.size());
+  for (size_t r = 0; r < keep.size(); ++r) out[r] = column[keep[r]];
+  column.swap(out);
+}
+
+template <class Table, class F>
+void for_each_particle_column(Table& t, F&& f) {
+  f(t.id); f(t.position); f(t.velocity); f(t.spin); f(t.force); f(t.torque); f(t.applied_force);
+  f(t.radius); f(t.mass); f(t.inertia); f(t.group); f(t.flags);
+}
+
+template <class F>
+void for_each_contact_column(ContactTable& t, F&& f) {
+  f(t.i); f(t.j); f(t.law); f(t.kn); f(t.ks); f(t.friction); f(t.ref_gap);
+  f(t.shear_force); f(t.normal); f(t.joint); f(t.normal_force);
+}
+
+template <class F>
+void for_each_wall_contact_column(WallContactTable& t, F&& f) {
+  f(t.ball); f(t.wall); f(t.kn); f(t.ks); f(t.friction); f(t.ref_gap);
+  f(t.shear_force); f(t.normal); f(t.normal_force);
+}
+
+template <class F>
+void for_each_bond_column(BondTable& t, F&& f) {
+  f(t.i); f(t.j); f(t.state); f(t.radius); f(t.area); f(t.inertia); f(t.polar); f(t.kn);
+  f(t.ks); f(t.tensile_strength); f(t.cohesion); f(t.friction_angle); f(t.moment_factor);
+  f(t.normal_force); f(t.shear_force); f(t.twist_moment); f(t.bend_moment); f(t.normal); f(t.broke_step);
+}
+
+// Renumbers pair endpoints through `map` (old row -> new row, or -1 = removed), drops pairs with
+// a removed end, swaps ends so that i < j (negating the vectors that act on body 2), and returns
+// the surviving rows in (i, j) order when `sort` is set.
+template <class Negate>
+std::vector<uint32_t> remap_pairs(std::vector<uint32_t>& i, std::vector<uint32_t>& j,
+                                  std::span<const int64_t> map, bool sort, Negate&& negate) {
+  std::vector<uint32_t> keep;
+  keep.reserve(i.size());
+  for (size_t r = 0; r < i.size(); ++r) {
+    const int64_t a = map[i[r]], b = map[j[r]];
+    if (a < 0 || b < 0) continue;
+    i[r] = static_cast<uint32_t>(std::min(a, b));
+    j[r] = static_cast<uint32_t>(std::max(a, b));
+    if (a > b) negate(r);
+    keep.push_back(static_cast<uint32_t>(r));
+  }
+  if (sort) {
+    std::sort(keep.begin(), keep.end(), [&](uint32_t p, uint32_t q) {
+      return i[p] != i[q] ? i[p] < i[q] : j[p] < j[q];  // (i, j) is unique: a total order
+    });
+  }
+  return keep;
+}
+
+}  // namespace
+
+uint32_t World::add_particle(const Vec3& position, double radius, uint32_t group) {
+  const double mass = materials.density * 4.0 / 3.0 * std::numbers::pi * radius * radius * radius;
+  particles.id.push_back(next_id++);
+  particles.position.push_back(position);
+  particles.velocity.push_back({});
+  particles.spin.push_back({});
+  particles.force.push_back({});
+  particles.torque.push_back({});
+  particles.applied_force.push_back({});
+  particles.radius.push_back(radius);
+  particles.mass.push_back(mass);
+  particles.inertia.push_back(0.4 * mass * radius * radius);
+  particles.group.push_back(group);
+  particles.flags.push_back(0);
+  neighbours.valid = false;
+  return static_cast<uint32_t>(particles.size() - 1);
+}
+
+uint32_t World::add_wall(const char* name, WallKind kind, const Vec3& point, const Vec3& normal,
+                         double friction) {
+  walls.name.emplace_back(name);
+  walls.kind.push_back(kind);
+  walls.point.push_back(point);
+  walls.normal.push_back((1.0 / norm(normal)) * normal);
+  walls.velocity.push_back({});
+  walls.force.push_back({});
+  walls.friction.push_back(friction);
+  neighbours.valid = false;
+  return static_cast<uint32_t>(walls.size() - 1);
+}
+
+void World::update_mass_from_density() {
+  for (size_t p = 0; p < particles.size(); ++p) {
+    const double r = particles.radius[p];
+    particles.mass[p] = materials.density * 4.0 / 3.0 * std::numbers::pi * r * r * r;
+    particles.inertia[p] = 0.4 * particles.mass[p] * r * r;
+  }
+}
+
+void World::permute(std::span<const uint32_t> order) {
+  std::vector<int64_t> map(particles.size(), -1);
+  for (size_t r = 0; r < order.size(); ++r) map[order[r]] = static_cast<int64_t>(r);
+  for_each_particle_column(particles, [&](auto& c) { gather_rows(c, order); });
+
+  auto keep = remap_pairs(contacts.i, contacts.j, map, true, [&](size_t r) {
+    contacts.shear_force[r] = -contacts.shear_force[r];
+    contacts.normal[r] = -contacts.normal[r];
+  });
+  for_each_contact_column(contacts, [&](auto& c) { gather_rows(c, keep); });
+
+  keep = remap_pairs(bonds.i, bonds.j, map, false, [&](size_t r) {
+    bonds.shear_force[r] = -bonds.shear_force[r];
+    bonds.bend_moment[r] = -bonds.bend_moment[r];
+    bonds.normal[r] = -bonds.normal[r];
+  });
+  for_each_bond_column(bonds, [&](auto& c) { gather_rows(c, keep); });
+
+  std::vector<uint32_t> wkeep(wall_contacts.size());
+  for (size_t r = 0; r < wkeep.size(); ++r) {
+    wall_contacts.ball[r] = static_cast<uint32_t>(map[wall_contacts.ball[r]]);
+    wkeep[r] = static_cast<uint32_t>(r);
+  }
+  std::sort(wkeep.begin(), wkeep.end(), [&](uint32_t p, uint32_t q) {
+    const auto& b = wall_contacts.ball;
+    const auto& w = wall_contacts.wall;
+    return b[p] != b[q] ? b[p] < b[q] : w[p] < w[q];
+  });
+  for_each_wall_contact_column(wall_contacts, [&](auto& c) { gather_rows(c, wkeep); });
+  if (!neighbours.position_at_build.empty()) gather_rows(neighbours.position_at_build, order);
+  neighbours.valid = false;
+}
+
+void World::remove(std::span<const uint8_t> remove) {
+  std::vector<uint32_t> order;
+  std::vector<int64_t> map(particles.size(), -1);
+  for (size_t p = 0; p < particles.size(); ++p) {
+    if (remove[p]) continue;
+    map[p] = static_cast<int64_t>(order.size());
+    order.push_back(static_cast<uint32_t>(p));
+  }
+  for_each_particle_column(particles, [&](auto& c) { gather_rows(c, order); });
+  auto keep = remap_pairs(contacts.i, contacts.j, map, false, [](size_t) {});
+  for_each_contact_column(contacts, [&](auto& c) { gather_rows(c, keep); });
+  keep = remap_pairs(bonds.i, bonds.j, map, false, [](size_t) {});
+  for_each_bond_column(bonds, [&](auto& c) { gather_rows(c, keep); });
+  std::vector<uint32_t> wkeep;
+  for (size_t r = 0; r < wall_contacts.size(); ++r) {
+    const int64_t b = map[wall_contacts.ball[r]];
+    if (b < 0) continue;
+    wall_contacts.ball[r] = static_cast<uint32_t>(b);
+    wkeep.push_back(static_cast<uint32_t>(r));
+  }
+  for_each_wall_contact_column(wall_contacts, [&](auto& c) { gather_rows(c, wkeep); });
+  neighbours.position_at_build.clear();
+  neighbours.valid = false;
+}
+
+int64_t World::row_of(uint64_t id) const {
+  for (size_t p = 0; p < particles.size(); ++p)
+    if (particles.id[p] == id) return static_cast<int64_t>(p);
+  return -1;
+}
+
+}  // namespace gf

@@ -1,0 +1,74 @@
+// world.hpp: the simulation world, a set of structure-of-arrays component tables.
+// Systems (kernels/) read and write these tables; nothing here computes physics. The world
+// owns the mapping between stable particle ids and dense rows: permute() and remove() rewrite
+// every index that refers to a particle (contacts, bonds, wall contacts) so references stay
+// valid, and invalidate the neighbour list.
+#pragma once
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "ecs/bonds.hpp"
+#include "ecs/contacts.hpp"
+#include "ecs/cracks.hpp"
+#include "ecs/force_store.hpp"
+#include "ecs/joints.hpp"
+#include "ecs/materials.hpp"
+#include "ecs/particles.hpp"
+#include "ecs/walls.hpp"
+
+namespace gf {
+
+struct Clock {
+  uint64_t step = 0;   // steps taken
+  double time = 0.0;   // s
+  double dt = 0.0;     // current timestep, s
+};
+
+struct IntegrationSettings {
+  double local_damping = 0.7;   // PFC local damping alpha (eq. 5.1)
+  double safety_factor = 0.8;   // dt = f dt_crit (section 5.2)
+  Vec3 gravity{0.0, 0.0, 0.0};  // m/s^2
+  double fixed_dt = 0.0;        // > 0: use this dt instead of the estimate
+};
+
+struct NeighbourState {
+  double skin = 0.0;            // Verlet skin, m (0: chosen from the radii)
+  std::vector<Vec3> position_at_build;  // (particles)
+  std::vector<Vec3> wall_point_at_build;  // (walls)
+  bool valid = false;           // false forces a rebuild on the next step
+  uint64_t builds = 0;          // number of rebuilds so far (diagnostic)
+};
+
+struct World {
+  ParticleTable particles;
+  ContactTable contacts;
+  WallContactTable wall_contacts;
+  BondTable bonds;
+  WallTable walls;
+  JointPlaneTable joints;
+  Materials materials;
+  IntegrationSettings integration;
+  Clock clock;
+  NeighbourState neighbours;
+  ForceStore store;
+  std::vector<CrackRecord> cracks;
+  uint32_t bonds_broken_this_step = 0;  // set by the bond system, read by record_cracks
+  uint64_t next_id = 0;
+
+  // Appends a ball; returns its dense row. Mass and inertia follow from the density.
+  uint32_t add_particle(const Vec3& position, double radius, uint32_t group = 0);
+  // Appends a planar wall; returns its row.
+  uint32_t add_wall(const char* name, WallKind kind, const Vec3& point, const Vec3& normal,
+                    double friction);
+  // Reorders particle rows so that new row r holds old row order[r]; remaps all references.
+  void permute(std::span<const uint32_t> order);
+  // Removes the particles whose flag in `remove` is set, with their contacts and bonds.
+  void remove(std::span<const uint8_t> remove);
+  // Dense row of a stable id, or -1 if absent (linear search; not for hot loops).
+  int64_t row_of(uint64_t id) const;
+  // Sets every particle's mass and inertia from its radius and the material density.
+  void update_mass_from_density();
+};
+
+}  // namespace gf

@@ -1,0 +1,63 @@
+// law_table.hpp: the table of ball-ball contact laws. Each row of ContactTable names its law;
+// apply_contact_law() dispatches with a switch (no virtual call) to the stateless law function
+// and updates that row's history. Ball-wall contacts use the Linear row's law function directly.
+//
+// To add a law: 1. write a stateless law function in kernels/<law>.hpp; 2. add its enum value in
+// ecs/contacts.hpp and its name in kContactLawNames; 3. add a case below that maps the frame and
+// the row's columns to the law and back.
+#pragma once
+#include <array>
+#include <string_view>
+
+#include "ecs/contacts.hpp"
+#include "ecs/joints.hpp"
+#include "kernels/contact_frame.hpp"
+#include "kernels/linear_contact.hpp"
+#include "kernels/smooth_joint.hpp"
+
+namespace gf {
+
+inline constexpr std::array<std::string_view, 2> kContactLawNames = {"linear", "smooth_joint"};
+
+struct ContactFrame {
+  Vec3 normal;        // unit, from body 1 to body 2
+  double gap;         // g = d - (R1 + R2), m
+  Vec3 point;         // x_c
+  Vec3 d_delta;       // relative increment of body 2 w.r.t. body 1 at x_c, m
+  Vec3 d_shear;       // its part in the contact plane, m
+  double spin_angle;  // 0.5 dt (w1 + w2) . n, rad
+  Vec3 branch;        // x2 - x1, m
+};
+
+// Computes the force on body 2 for contact row c and updates the row's history columns.
+inline Vec3 apply_contact_law(ContactTable& C, size_t c, const ContactFrame& f,
+                              const JointPlaneTable& joints) {
+  switch (C.law[c]) {
+    case ContactLaw::SmoothJoint: {
+      const uint32_t jp = C.joint[c];
+      Vec3 nj = joints.normal[jp];
+      if (dot(nj, f.normal) < 0.0) nj = -nj;
+      const double u = dot(f.branch, nj);
+      const SmoothJointForce r =
+          smooth_joint_law(C.kn[c], C.ks[c], C.friction[c], std::tan(joints.dilation[jp]),
+                           C.ref_gap[c] - u, nj, C.shear_force[c], f.d_delta);
+      C.ref_gap[c] += r.ref_shift;
+      C.shear_force[c] = r.fs;
+      C.normal[c] = nj;
+      C.normal_force[c] = r.fn;
+      return r.fn * nj + r.fs;
+    }
+    case ContactLaw::Linear:
+    default: {
+      const Vec3 fs_old = rotate_into_plane(C.shear_force[c], C.normal[c], f.normal, f.spin_angle);
+      const LinearContactForce r = linear_contact_law(C.kn[c], C.ks[c], C.friction[c],
+                                                      C.ref_gap[c] - f.gap, fs_old, f.d_shear);
+      C.shear_force[c] = r.fs;
+      C.normal[c] = f.normal;
+      C.normal_force[c] = r.fn;
+      return r.fn * f.normal + r.fs;
+    }
+  }
+}
+
+}  // namespace gf

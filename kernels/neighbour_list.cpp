@@ -1,0 +1,167 @@
+// neighbour_list.cpp: the Verlet neighbour list. Candidate ball-ball pairs within the skin and
+// ball-wall candidates are rebuilt only when a ball may have closed the skin since the last
+// build: 2 max|dx_ball| > skin (ball-ball) or max|dx_ball| + max|dx_wall| > skin (ball-wall).
+// Contact history is carried over by a merge of the old and new (i, j)-sorted lists. After a
+// rebuild the force-store slots and the CSR incidence are laid out again and dt is re-estimated.
+#include <algorithm>
+#include <cmath>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_reduce.h>
+
+#include "kernels/broadphase.hpp"
+#include "kernels/linear_contact.hpp"
+#include "kernels/systems.hpp"
+
+namespace gf {
+namespace {
+
+double default_skin(const World& world) {
+  const auto& r = world.particles.radius;
+  if (r.empty()) return 0.0;
+  return 0.2 * *std::min_element(r.begin(), r.end());
+}
+
+void merge_ball_contacts(World& world, const PairList& pairs) {
+  const auto& P = world.particles;
+  const auto& M = world.materials.contact;
+  const ContactTable& old = world.contacts;
+  ContactTable C;
+  const size_t n = pairs.size();
+  C.i = pairs.i;
+  C.j = pairs.j;
+  C.law.assign(n, ContactLaw::Linear);
+  C.kn.resize(n); C.ks.resize(n); C.friction.resize(n); C.ref_gap.assign(n, 0.0);
+  C.shear_force.assign(n, Vec3{}); C.normal.resize(n); C.joint.assign(n, kNoJoint);
+  C.normal_force.assign(n, 0.0);
+  size_t o = 0;
+  for (size_t c = 0; c < n; ++c) {
+    const uint32_t a = C.i[c], b = C.j[c];
+    while (o < old.size() && (old.i[o] < a || (old.i[o] == a && old.j[o] < b))) ++o;
+    if (o < old.size() && old.i[o] == a && old.j[o] == b) {  // surviving pair keeps its history
+      C.law[c] = old.law[o]; C.kn[c] = old.kn[o]; C.ks[c] = old.ks[o];
+      C.friction[c] = old.friction[o]; C.ref_gap[c] = old.ref_gap[o];
+      C.shear_force[c] = old.shear_force[o]; C.normal[c] = old.normal[o];
+      C.joint[c] = old.joint[o]; C.normal_force[c] = old.normal_force[o];
+      continue;
+    }
+    const double R1 = P.radius[a], R2 = P.radius[b];
+    C.kn[c] = deformability_kn(M.modulus, std::min(R1, R2), R1 + R2);
+    C.ks[c] = M.stiffness_ratio > 0.0 ? C.kn[c] / M.stiffness_ratio : 0.0;
+    C.friction[c] = M.friction;
+    const Vec3 d = P.position[b] - P.position[a];
+    C.normal[c] = (1.0 / norm(d)) * d;
+  }
+  world.contacts = std::move(C);
+}
+
+void merge_wall_contacts(World& world, double skin) {
+  const auto& P = world.particles;
+  const auto& W = world.walls;
+  const auto& M = world.materials.wall;
+  const WallContactTable& old = world.wall_contacts;
+  WallContactTable C;
+  size_t o = 0;
+  for (uint32_t a = 0; a < P.size(); ++a) {
+    for (uint32_t w = 0; w < W.size(); ++w) {
+      const double gap = dot(P.position[a] - W.point[w], W.normal[w]) - P.radius[a];
+      if (gap >= skin) continue;
+      while (o < old.size() && (old.ball[o] < a || (old.ball[o] == a && old.wall[o] < w))) ++o;
+      C.ball.push_back(a);
+      C.wall.push_back(w);
+      if (o < old.size() && old.ball[o] == a && old.wall[o] == w) {
+        C.kn.push_back(old.kn[o]); C.ks.push_back(old.ks[o]); C.friction.push_back(old.friction[o]);
+        C.ref_gap.push_back(old.ref_gap[o]); C.shear_force.push_back(old.shear_force[o]);
+        C.normal.push_back(old.normal[o]); C.normal_force.push_back(old.normal_force[o]);
+        continue;
+      }
+      const double R = P.radius[a];
+      const double kn = deformability_kn(M.modulus, R, R);  // facet: r = L = R_ball
+      C.kn.push_back(kn);
+      C.ks.push_back(M.stiffness_ratio > 0.0 ? kn / M.stiffness_ratio : 0.0);
+      C.friction.push_back(W.friction[w]);
+      C.ref_gap.push_back(0.0);
+      C.shear_force.push_back(Vec3{});
+      C.normal.push_back(-W.normal[w]);
+      C.normal_force.push_back(0.0);
+    }
+  }
+  world.wall_contacts = std::move(C);
+}
+
+// Slots [contacts | bonds | wall contacts]; CSR rows list each particle's slots in ascending order.
+void layout_force_store(World& world) {
+  auto& S = world.store;
+  const auto& C = world.contacts;
+  const auto& B = world.bonds;
+  const auto& W = world.wall_contacts;
+  S.contact_begin = 0;
+  S.bond_begin = C.size();
+  S.wall_begin = C.size() + B.size();
+  const size_t slots = S.wall_begin + W.size();
+  S.force.assign(slots, Vec3{});
+  S.torque1.assign(slots, Vec3{});
+  S.torque2.assign(slots, Vec3{});
+  const size_t n = world.particles.size();
+  S.offset.assign(n + 1, 0);
+  for (size_t c = 0; c < C.size(); ++c) { ++S.offset[C.i[c] + 1]; ++S.offset[C.j[c] + 1]; }
+  for (size_t b = 0; b < B.size(); ++b) { ++S.offset[B.i[b] + 1]; ++S.offset[B.j[b] + 1]; }
+  for (size_t c = 0; c < W.size(); ++c) ++S.offset[W.ball[c] + 1];
+  for (size_t p = 0; p < n; ++p) S.offset[p + 1] += S.offset[p];
+  S.entry.assign(S.offset[n], 0);
+  std::vector<uint32_t> fill(S.offset.begin(), S.offset.end() - 1);
+  auto add = [&](uint32_t p, size_t slot, uint32_t side) {
+    S.entry[fill[p]++] = static_cast<uint32_t>(slot << 1) | side;
+  };
+  for (size_t c = 0; c < C.size(); ++c) { add(C.i[c], S.contact_begin + c, 0); add(C.j[c], S.contact_begin + c, 1); }
+  for (size_t b = 0; b < B.size(); ++b) { add(B.i[b], S.bond_begin + b, 0); add(B.j[b], S.bond_begin + b, 1); }
+  for (size_t c = 0; c < W.size(); ++c) add(W.ball[c], S.wall_begin + c, 0);
+}
+
+double max_wall_displacement(const World& world) {
+  const auto& W = world.walls;
+  const auto& ref = world.neighbours.wall_point_at_build;
+  double m = 0.0;
+  for (size_t w = 0; w < W.size() && w < ref.size(); ++w) m = std::max(m, norm(W.point[w] - ref[w]));
+  return m;
+}
+
+}  // namespace
+
+double max_displacement_since_build(const World& world) {
+  const auto& x = world.particles.position;
+  const auto& x0 = world.neighbours.position_at_build;
+  const double max2 = tbb::parallel_reduce(  // max is exact and order-free: deterministic
+      tbb::blocked_range<size_t>(0, x.size(), 4096), 0.0,
+      [&](const auto& r, double m) {
+        for (size_t p = r.begin(); p != r.end(); ++p) m = std::max(m, norm2(x[p] - x0[p]));
+        return m;
+      },
+      [](double a, double b) { return std::max(a, b); });
+  return std::sqrt(max2);
+}
+
+bool update_neighbours(World& world) {
+  auto& N = world.neighbours;
+  if (N.skin <= 0.0) N.skin = default_skin(world);
+  if (N.valid && N.position_at_build.size() == world.particles.size() &&
+      N.wall_point_at_build.size() == world.walls.size()) {
+    const double dball = max_displacement_since_build(world);
+    const double dwall = max_wall_displacement(world);
+    if (2.0 * dball <= N.skin && dball + dwall <= N.skin) return false;
+  }
+  PairList pairs;
+  find_candidate_pairs(world.particles.position, world.particles.radius, N.skin, pairs);
+  merge_ball_contacts(world, pairs);
+  merge_wall_contacts(world, N.skin);
+  layout_force_store(world);
+  N.position_at_build = world.particles.position;
+  N.wall_point_at_build = world.walls.point;
+  N.valid = true;
+  ++N.builds;
+  world.clock.dt = world.integration.fixed_dt > 0.0 ? world.integration.fixed_dt
+                                                    : estimate_timestep(world);
+  return true;
+}
+
+}  // namespace gf

@@ -1,0 +1,56 @@
+// parallel_bond.hpp: the PFC linear parallel bond (bpm-physics.md section 2), stateless pieces:
+// geometry, incremental update, peak stresses, strength envelope and failure mode.
+#pragma once
+#include <algorithm>
+#include <cmath>
+
+#include "ecs/bonds.hpp"
+#include "ecs/vec3.hpp"
+
+namespace gf {
+
+struct BondGeometry {
+  double radius, area, inertia, polar;
+};
+
+// eq. 2.1: R_bar = lambda min(R1, R2); A = pi R^2; I = pi R^4 / 4; J = 2 I.
+inline BondGeometry bond_geometry(double multiplier, double r1, double r2) {
+  const double pi = 3.14159265358979323846;
+  const double R = multiplier * std::min(r1, r2);
+  const double I = pi * R * R * R * R / 4.0;
+  return {R, pi * R * R, I, 2.0 * I};
+}
+
+struct BondStresses {
+  double sigma;      // peak tensile stress, tension positive (eq. 2.4)
+  double tau;        // peak shear stress (eq. 2.4)
+  double sigma_axial;  // -Fn / A, the axial part used by the shear envelope (eq. 2.5)
+};
+
+inline BondStresses bond_stresses(double fn, const Vec3& fs, double mt, const Vec3& mb,
+                                  double R, double A, double I, double J, double beta) {
+  const double axial = -fn / A;
+  return {axial + beta * norm(mb) * R / I, norm(fs) / A + beta * std::fabs(mt) * R / J, axial};
+}
+
+// eq. 2.5: tau_c = c - sigma_F tan(phi), with sigma_F capped at sigma_c on the tension side.
+inline double bond_shear_strength(double cohesion, double friction_angle, double sigma_axial,
+                                  double tensile_strength) {
+  return cohesion - std::min(sigma_axial, tensile_strength) * std::tan(friction_angle);
+}
+
+// eq. 2.5 order: tension first, then shear; Intact if neither is reached.
+inline BondState bond_failure(const BondStresses& s, double tensile_strength, double shear_strength) {
+  if (s.sigma >= tensile_strength) return BondState::Tensile;
+  if (s.tau >= shear_strength) return BondState::Shear;
+  return BondState::Intact;
+}
+
+// eq. 2.5: bond strain energy.
+inline double bond_strain_energy(double fn, const Vec3& fs, double mt, const Vec3& mb, double kn,
+                                 double ks, double A, double I, double J) {
+  return fn * fn / (2.0 * kn * A) + norm2(fs) / (2.0 * ks * A) + mt * mt / (2.0 * ks * J) +
+         norm2(mb) / (2.0 * kn * I);
+}
+
+}  // namespace gf

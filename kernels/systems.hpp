@@ -1,0 +1,37 @@
+// systems.hpp: the systems of one timestep, in the fixed order step() runs them.
+// Each system is a free function over the world's SoA tables, parallel over its work items
+// (one contact, bond or particle per item) and writing only that item's own outputs, so a step
+// is race-free and bitwise identical at any thread count.
+#pragma once
+#include <cstdint>
+
+#include "ecs/world.hpp"
+
+namespace gf {
+
+// 1. Broadphase when needed: rebuilds candidate pairs, ball-wall candidates, contact history,
+//    the force-store incidence and the timestep when any ball moved more than half the skin.
+//    Returns true if it rebuilt.
+bool update_neighbours(World& world);
+// 2. Ball-ball contact forces into the force store (law per contact, kernels/law_table.hpp).
+void compute_contact_forces(World& world);
+// 3. Parallel-bond forces and breakage; returns the number of bonds that broke this step.
+uint32_t compute_bond_forces(World& world);
+// 3b. Appends the bonds broken this step to the crack catalogue (ascending bond index).
+void record_cracks(World& world);
+// 4. Ball-wall contact forces into the force store (same linear law as ball-ball).
+void compute_wall_forces(World& world);
+// 5. Gathers slot forces to particles (CSR, ascending slot order) and sums forces on walls.
+void gather_forces(World& world);
+// 6. Central-difference integration with local damping; moves walls kinematically.
+void integrate(World& world);
+
+// One full step in the order above.
+void step(World& world);
+
+// Critical timestep estimate (section 5.2) from the current contacts and bonds; dt = f dt_crit.
+double estimate_timestep(const World& world);
+// Largest displacement of any ball since the last neighbour build (m).
+double max_displacement_since_build(const World& world);
+
+}  // namespace gf

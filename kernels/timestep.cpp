@@ -1,0 +1,55 @@
+// timestep.cpp: critical timestep (bpm-physics.md section 5.2). Per body, the translational and
+// rotational stiffness sums over its contacts and bonds give dt_crit = min(sqrt(m/k_t),
+// sqrt(I/k_r)); the step is f * min over bodies. Each candidate contact counts, touching or not
+// (it may close before the next rebuild), so the estimate is conservative between rebuilds.
+// Per contact the larger of the normal and shear stiffness enters every translational DOF; the
+// shear spring's lever arm adds ks R^2 to the rotational sum. Serial: runs at rebuilds only.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "kernels/systems.hpp"
+
+namespace gf {
+
+double estimate_timestep(const World& world) {
+  const auto& P = world.particles;
+  const size_t n = P.size();
+  std::vector<double> kt(n, 0.0), kr(n, 0.0);
+  const auto& C = world.contacts;
+  for (size_t c = 0; c < C.size(); ++c) {
+    const double k = std::max(C.kn[c], C.ks[c]);
+    for (uint32_t p : {C.i[c], C.j[c]}) {
+      kt[p] += k;
+      kr[p] += C.ks[c] * P.radius[p] * P.radius[p];
+    }
+  }
+  const auto& B = world.bonds;
+  for (size_t b = 0; b < B.size(); ++b) {
+    if (B.state[b] != BondState::Intact) continue;
+    const double k = std::max(B.kn[b], B.ks[b]) * B.area[b];
+    const double krot = std::max(B.kn[b] * B.inertia[b], B.ks[b] * B.polar[b]);
+    for (uint32_t p : {B.i[b], B.j[b]}) {
+      kt[p] += k;
+      kr[p] += krot + B.ks[b] * B.area[b] * P.radius[p] * P.radius[p];
+    }
+  }
+  const auto& W = world.wall_contacts;
+  for (size_t c = 0; c < W.size(); ++c) {
+    const uint32_t p = W.ball[c];
+    kt[p] += std::max(W.kn[c], W.ks[c]);
+    kr[p] += W.ks[c] * P.radius[p] * P.radius[p];
+  }
+  double dt = std::numeric_limits<double>::infinity();
+  for (size_t p = 0; p < n; ++p) {
+    if (kt[p] > 0.0) dt = std::min(dt, std::sqrt(P.mass[p] / kt[p]));
+    if (kr[p] > 0.0) dt = std::min(dt, std::sqrt(P.inertia[p] / kr[p]));
+  }
+  if (!std::isfinite(dt)) {  // no interaction at all: limit a ball's travel to a tenth of its radius
+    dt = 1e-6;
+  }
+  return world.integration.safety_factor * dt;
+}
+
+}  // namespace gf

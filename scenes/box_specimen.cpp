@@ -1,0 +1,35 @@
+// box_specimen.cpp: the simple cubic bonded lattice between two platens.
+#include "scenes/box_specimen.hpp"
+
+#include "kernels/bonding.hpp"
+#include "kernels/linear_contact.hpp"
+#include "kernels/parallel_bond.hpp"
+
+namespace gf {
+
+void build_box_specimen(World& world, const BoxSpecimenSettings& s) {
+  world = World{};
+  world.materials = s.materials;
+  const double R = s.radius, d = 2.0 * R;
+  for (uint32_t k = 0; k < s.nz; ++k)
+    for (uint32_t j = 0; j < s.ny; ++j)
+      for (uint32_t i = 0; i < s.nx; ++i)
+        world.add_particle({R + d * i, R + d * j, R + d * k}, R);
+  const double f = world.materials.wall.friction;
+  world.add_wall("bottom", WallKind::Platen, {0, 0, 0}, {0, 0, 1}, f);
+  world.add_wall("top", WallKind::Platen, {0, 0, d * s.nz}, {0, 0, -1}, f);
+  install_bonds(world, 1e-6 * R);
+}
+
+double box_specimen_modulus(const BoxSpecimenSettings& s) {
+  const double R = s.radius;
+  const auto& m = s.materials;
+  const double kn = deformability_kn(m.contact.modulus, R, 2.0 * R);
+  const BondGeometry g = bond_geometry(m.bond.radius_multiplier, R, R);
+  const double kb = m.bond.modulus / (2.0 * R) * g.area;
+  const double kw = deformability_kn(m.wall.modulus, R, R);
+  const double compliance = (s.nz - 1) / (kn + kb) + 2.0 / kw;
+  return (s.nz / (2.0 * R)) / compliance;
+}
+
+}  // namespace gf

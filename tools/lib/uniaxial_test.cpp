@@ -1,0 +1,131 @@
+// uniaxial_test.cpp: the compression protocol and its monitor.
+#include "tools/lib/uniaxial_test.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "kernels/systems.hpp"
+
+namespace gf {
+namespace {
+
+uint32_t wall_named(const World& w, const char* name) {
+  for (uint32_t k = 0; k < w.walls.size(); ++k)
+    if (w.walls.name[k] == name) return k;
+  throw std::runtime_error(std::string("uniaxial test needs a platen named '") + name + "'");
+}
+
+// Lateral strain: mean of u_r / r0 over balls in the middle third of the height whose initial
+// radial distance from the specimen axis is in the outer quarter (bpm-physics.md 4.3 (a)).
+struct LateralBand {
+  std::vector<uint32_t> balls;
+  std::vector<double> r0;
+  double cx = 0.0, cy = 0.0;
+
+  void init(const World& w, double zlo, double zhi) {
+    const auto& P = w.particles;
+    for (size_t p = 0; p < P.size(); ++p) { cx += P.position[p].x; cy += P.position[p].y; }
+    cx /= std::max<size_t>(1, P.size());
+    cy /= std::max<size_t>(1, P.size());
+    double rmax = 0.0;
+    for (size_t p = 0; p < P.size(); ++p)
+      rmax = std::max(rmax, std::hypot(P.position[p].x - cx, P.position[p].y - cy));
+    const double h = zhi - zlo;
+    for (size_t p = 0; p < P.size(); ++p) {
+      const double z = P.position[p].z;
+      const double r = std::hypot(P.position[p].x - cx, P.position[p].y - cy);
+      if (z < zlo + h / 3.0 || z > zhi - h / 3.0 || r < 0.75 * rmax) continue;
+      balls.push_back(static_cast<uint32_t>(p));
+      r0.push_back(r);
+    }
+  }
+  double strain(const World& w) const {
+    if (balls.empty()) return 0.0;
+    double s = 0.0;
+    for (size_t k = 0; k < balls.size(); ++k) {
+      const Vec3 x = w.particles.position[balls[k]];
+      s += (std::hypot(x.x - cx, x.y - cy) - r0[k]) / r0[k];
+    }
+    return s / static_cast<double>(balls.size());
+  }
+};
+
+}  // namespace
+
+UniaxialResult run_uniaxial(World& world, const UniaxialSettings& s, const ProgressFn& progress) {
+  const uint32_t top = wall_named(world, "top"), bottom = wall_named(world, "bottom");
+  auto& W = world.walls;
+  const Vec3 axis = W.normal[bottom];  // bottom platen normal points up the specimen axis
+  UniaxialResult out;
+  out.initial_height = dot(W.point[top] - W.point[bottom], axis);
+  out.area = s.area;
+  if (out.area <= 0.0) {  // bounding box of the balls perpendicular to the axis
+    double xl = 1e300, xh = -1e300, yl = 1e300, yh = -1e300;
+    for (size_t p = 0; p < world.particles.size(); ++p) {
+      const Vec3 x = world.particles.position[p];
+      const double r = world.particles.radius[p];
+      xl = std::min(xl, x.x - r); xh = std::max(xh, x.x + r);
+      yl = std::min(yl, x.y - r); yh = std::max(yh, x.y + r);
+    }
+    out.area = (xh - xl) * (yh - yl);
+  }
+  W.velocity[top] = -s.platen_speed * W.normal[bottom];
+  W.velocity[bottom] = s.platen_speed * W.normal[bottom];
+  LateralBand band;
+  band.init(world, dot(W.point[bottom], axis), dot(W.point[top], axis));
+
+  uint64_t tensile = 0, shear = 0;
+  size_t cracks_seen = world.cracks.size();
+  bool past_peak = false;
+  auto sample = [&]() {
+    HistoryRow row;
+    row.step = world.clock.step;
+    row.time = world.clock.time;
+    const double h = dot(W.point[top] - W.point[bottom], axis);
+    row.axial_strain = (out.initial_height - h) / out.initial_height;
+    row.top_force = -dot(W.force[top], W.normal[top]);
+    row.bottom_force = -dot(W.force[bottom], W.normal[bottom]);
+    row.axial_stress = 0.5 * (row.top_force + row.bottom_force) / out.area;
+    row.lateral_strain = band.strain(world);
+    row.tensile_breaks = tensile;
+    row.shear_breaks = shear;
+    return row;
+  };
+  const uint64_t start = world.clock.step;
+  while (true) {
+    step(world);
+    for (; cracks_seen < world.cracks.size(); ++cracks_seen) {
+      auto& c = world.cracks[cracks_seen];
+      c.axial_strain = (out.initial_height - dot(W.point[top] - W.point[bottom], axis)) /
+                       out.initial_height;
+      (c.mode == BondState::Tensile ? tensile : shear)++;
+    }
+    const uint64_t done = world.clock.step - start;
+    if (done % s.sample_every != 0) continue;
+    const HistoryRow row = sample();
+    out.history.push_back(row);
+    if (row.axial_stress > out.peak_stress) {
+      out.peak_stress = row.axial_stress;
+      out.strain_at_peak = row.axial_strain;
+    }
+    past_peak = past_peak || (out.peak_stress > 0.0 && row.axial_stress < 0.95 * out.peak_stress);
+    if (progress) {
+      double frac = row.axial_strain / s.max_strain;
+      if (past_peak && s.post_peak_fraction > 0.0)
+        frac = std::max(frac, (out.peak_stress - row.axial_stress) /
+                                  ((1.0 - s.post_peak_fraction) * out.peak_stress));
+      progress(std::clamp(frac, 0.0, 1.0), row);
+    }
+    if (row.axial_strain >= s.max_strain) { out.stop_reason = "strain limit"; break; }
+    if (s.post_peak_fraction > 0.0 && past_peak &&
+        row.axial_stress < s.post_peak_fraction * out.peak_stress) {
+      out.stop_reason = "post-peak stress fraction";
+      break;
+    }
+    if (done >= s.max_steps) { out.stop_reason = "step limit"; break; }
+  }
+  return out;
+}
+
+}  // namespace gf

@@ -43,7 +43,8 @@ target_compile_definitions(grainfrac_core PUBLIC GRAINFRAC_VERSION="${PROJECT_VE
 target_link_libraries(grainfrac_core PUBLIC Eigen3::Eigen TBB::tbb OpenVDB::openvdb
   tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
 
-add_executable(grainfrac ${CMAKE_SOURCE_DIR}/tools/grainfrac_main.cpp)
+file(GLOB GRAINFRAC_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tools/commands/*.cpp)
+add_executable(grainfrac ${CMAKE_SOURCE_DIR}/tools/grainfrac_main.cpp ${GRAINFRAC_COMMAND_SOURCES})
 target_link_libraries(grainfrac PRIVATE grainfrac_core CLI11::CLI11)
 
 enable_testing()

@@ -10,6 +10,7 @@
 #include <tbb/parallel_reduce.h>
 
 #include "kernels/broadphase.hpp"
+#include "kernels/joint_planes.hpp"
 #include "kernels/linear_contact.hpp"
 #include "kernels/systems.hpp"
 
@@ -34,6 +35,7 @@ void merge_ball_contacts(World& world, const PairList& pairs) {
   C.kn.resize(n); C.ks.resize(n); C.friction.resize(n); C.ref_gap.assign(n, 0.0);
   C.shear_force.assign(n, Vec3{}); C.normal.resize(n); C.joint.assign(n, kNoJoint);
   C.normal_force.assign(n, 0.0);
+  std::vector<size_t> fresh;
   size_t o = 0;
   for (size_t c = 0; c < n; ++c) {
     const uint32_t a = C.i[c], b = C.j[c];
@@ -51,8 +53,10 @@ void merge_ball_contacts(World& world, const PairList& pairs) {
     C.friction[c] = M.friction;
     const Vec3 d = P.position[b] - P.position[a];
     C.normal[c] = (1.0 / norm(d)) * d;
+    fresh.push_back(c);
   }
   world.contacts = std::move(C);
+  for (size_t c : fresh) assign_joint_law(world, c);  // new contacts across a flaw (3.3 step 4)
 }
 
 void merge_wall_contacts(World& world, double skin) {

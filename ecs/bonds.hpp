@@ -25,6 +25,7 @@ struct BondTable {
   std::vector<double> cohesion;          // (n) c_bar, Pa
   std::vector<double> friction_angle;    // (n) phi_bar, rad
   std::vector<double> moment_factor;     // (n) beta_bar (pb_mcf) in [0,1]
+  std::vector<double> rest_length;   // (n) centre distance at installation (stress-free), m
   std::vector<double> normal_force;  // (n) F_bar_n, compression positive, N
   std::vector<Vec3> shear_force;     // (n) F_bar_s on body 2, N
   std::vector<double> twist_moment;  // (n) M_bar_t along the normal, N m

@@ -38,7 +38,7 @@ template <class F>
 void for_each_bond_column(BondTable& t, F&& f) {
   f(t.i); f(t.j); f(t.state); f(t.radius); f(t.area); f(t.inertia); f(t.polar); f(t.kn);
   f(t.ks); f(t.tensile_strength); f(t.cohesion); f(t.friction_angle); f(t.moment_factor);
-  f(t.normal_force); f(t.shear_force); f(t.twist_moment); f(t.bend_moment); f(t.normal); f(t.broke_step);
+  f(t.rest_length); f(t.normal_force); f(t.shear_force); f(t.twist_moment); f(t.bend_moment); f(t.normal); f(t.broke_step);
 }
 
 // Renumbers pair endpoints through `map` (old row -> new row, or -1 = removed), drops pairs with

@@ -5,6 +5,7 @@
 // writes zero force from this step on; its last forces stay in its row until record_cracks()
 // has catalogued them, then they are zeroed.
 #include <atomic>
+#include <cmath>
 
 #include <tbb/parallel_for.h>
 
@@ -40,19 +41,23 @@ uint32_t compute_bond_forces(World& world) {
       const double gap = dist - (R1 + P.radius[p2]);
       const Vec3 xc = x1 + (R1 + 0.5 * gap) * n;
       const Vec3 dd = relative_displacement(P.velocity[p1], w1, x1, P.velocity[p2], w2, x2, xc, dt);
-      const double ddn = dot(dd, n);                  // > 0 opens
-      const Vec3 dds = dd - ddn * n;
+      const Vec3 dds = dd - dot(dd, n) * n;           // shear increment
       const Vec3 dtheta = dt * (w2 - w1);             // relative rotation increment
       const double dtheta_t = dot(dtheta, n);         // twist
       const Vec3 dtheta_b = dtheta - dtheta_t * n;    // bend
       const double spin = 0.5 * dt * dot(w1 + w2, n);
+      const double cs = spin != 0.0 ? std::cos(spin) : 1.0;  // one evaluation for both rotations
+      const double sn = spin != 0.0 ? std::sin(spin) : 0.0;
       const double A = B.area[b], I = B.inertia[b], J = B.polar[b];
       const double kn = B.kn[b], ks = B.ks[b];
-      // eq. 2.3: incremental update in the rotated contact plane
-      const double fn = B.normal_force[b] - kn * A * ddn;
-      const Vec3 fs = rotate_into_plane(B.shear_force[b], B.normal[b], n, spin) - ks * A * dds;
+      // eq. 2.3 in total form for the normal part: F_n = kn A (L0 - d) equals the sum of the
+      // increments -kn A d_delta_n but, unlike it, does not drift under rigid rotation (the
+      // half-step velocity against full-step positions opens a spinning bond by w^2 dt^2 d / 2
+      // per step). Shear and moments are incremental in the rotated contact plane.
+      const double fn = kn * A * (B.rest_length[b] - dist);
+      const Vec3 fs = rotate_into_plane(B.shear_force[b], B.normal[b], n, spin, cs, sn) - ks * A * dds;
       const double mt = B.twist_moment[b] - ks * J * dtheta_t;
-      const Vec3 mb = rotate_into_plane(B.bend_moment[b], B.normal[b], n, spin) - kn * I * dtheta_b;
+      const Vec3 mb = rotate_into_plane(B.bend_moment[b], B.normal[b], n, spin, cs, sn) - kn * I * dtheta_b;
       B.normal_force[b] = fn;
       B.shear_force[b] = fs;
       B.twist_moment[b] = mt;

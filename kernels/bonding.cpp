@@ -33,6 +33,7 @@ size_t install_bonds(World& world, double gap_tolerance) {
     B.cohesion.push_back(M.cohesion);
     B.friction_angle.push_back(M.friction_angle);
     B.moment_factor.push_back(M.moment_factor);
+    B.rest_length.push_back(dist);
     B.normal_force.push_back(0.0);
     B.shear_force.push_back(Vec3{});
     B.twist_moment.push_back(0.0);

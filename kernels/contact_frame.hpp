@@ -12,17 +12,22 @@ namespace gf {
 // Rotates a vector carried with the contact plane from normal n_old to normal n_new by the
 // minimal rotation (exact Rodrigues form, no division by |n_old x n_new|), then about n_new by
 // the mean spin angle, and removes any component along n_new (pitfall 3).
+// The spin rotation is given by its angle's cosine and sine, so that a kernel rotating several
+// vectors by the same angle evaluates them once; spin_angle only tells whether it is zero.
 inline Vec3 rotate_into_plane(const Vec3& v, const Vec3& n_old, const Vec3& n_new,
-                              double spin_angle) {
+                              double spin_angle, double cs, double sn) {
   const Vec3 k = cross(n_old, n_new);
   const double c = dot(n_old, n_new);
   Vec3 r = v;
   if (c > -0.5) r = c * v + cross(k, v) + (dot(k, v) / (1.0 + c)) * k;
-  if (spin_angle != 0.0) {
-    const double cs = std::cos(spin_angle), sn = std::sin(spin_angle);
-    r = cs * r + sn * cross(n_new, r) + ((1.0 - cs) * dot(n_new, r)) * n_new;
-  }
+  if (spin_angle != 0.0) r = cs * r + sn * cross(n_new, r) + ((1.0 - cs) * dot(n_new, r)) * n_new;
   return r - dot(r, n_new) * n_new;
+}
+
+inline Vec3 rotate_into_plane(const Vec3& v, const Vec3& n_old, const Vec3& n_new,
+                              double spin_angle) {
+  if (spin_angle == 0.0) return rotate_into_plane(v, n_old, n_new, 0.0, 1.0, 0.0);
+  return rotate_into_plane(v, n_old, n_new, spin_angle, std::cos(spin_angle), std::sin(spin_angle));
 }
 
 // Relative translational increment of body 2 w.r.t. body 1 at x_c over dt:

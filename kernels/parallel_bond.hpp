@@ -36,7 +36,8 @@ inline BondStresses bond_stresses(double fn, const Vec3& fs, double mt, const Ve
 // eq. 2.5: tau_c = c - sigma_F tan(phi), with sigma_F capped at sigma_c on the tension side.
 inline double bond_shear_strength(double cohesion, double friction_angle, double sigma_axial,
                                   double tensile_strength) {
-  return cohesion - std::min(sigma_axial, tensile_strength) * std::tan(friction_angle);
+  const double tan_phi = friction_angle == 0.0 ? friction_angle : std::tan(friction_angle);  // tan(+-0) = +-0
+  return cohesion - std::min(sigma_axial, tensile_strength) * tan_phi;
 }
 
 // eq. 2.5 order: tension first, then shear; Intact if neither is reached.

@@ -9,6 +9,9 @@
 
 namespace gf {
 
+// 0. Central-difference integration with local damping using the forces of the last step;
+//    moves walls kinematically and advances the clock.
+void integrate(World& world);
 // 1. Broadphase when needed: rebuilds candidate pairs, ball-wall candidates, contact history,
 //    the force-store incidence and the timestep when any ball moved more than half the skin.
 //    Returns true if it rebuilt.
@@ -23,10 +26,8 @@ void record_cracks(World& world);
 void compute_wall_forces(World& world);
 // 5. Gathers slot forces to particles (CSR, ascending slot order) and sums forces on walls.
 void gather_forces(World& world);
-// 6. Central-difference integration with local damping; moves walls kinematically.
-void integrate(World& world);
 
-// One full step in the order above.
+// One full step in the order above (0 to 5).
 void step(World& world);
 
 // Critical timestep estimate (section 5.2) from the current contacts and bonds; dt = f dt_crit.

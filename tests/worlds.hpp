@@ -30,6 +30,18 @@ inline World ball_on_floor(double radius, double gap, double density, double mod
   return w;
 }
 
+// Two kinematic (fixed-velocity) balls touching on the x axis, joined by a parallel bond.
+inline World bonded_pair(double radius, const BondMaterial& bond) {
+  World w;
+  w.materials.bond = bond;
+  w.integration.local_damping = 0.0;
+  w.add_particle({0, 0, 0}, radius);
+  w.add_particle({2 * radius, 0, 0}, radius);
+  w.particles.flags[0] |= kParticleFixed;
+  w.particles.flags[1] |= kParticleFixed;
+  return w;
+}
+
 inline void run_steps(World& w, uint64_t n) {
   for (uint64_t k = 0; k < n; ++k) step(w);
 }

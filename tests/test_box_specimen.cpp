@@ -1,0 +1,29 @@
+// test_box_specimen.cpp: the first runnable job's physics. A bonded cubic lattice compressed
+// between frictionless platens has a linear stress-strain response whose slope is the closed-
+// form modulus of its columns (bonds and platen contacts in series).
+#include <catch2/catch.hpp>
+
+#include "scenes/box_specimen.hpp"
+#include "tools/lib/elastic_fit.hpp"
+#include "tools/lib/uniaxial_test.hpp"
+
+using namespace gf;
+
+TEST_CASE("box lattice modulus matches the micro-parameters", "[analytic][specimen]") {
+  BoxSpecimenSettings s;
+  s.nx = s.ny = 4;
+  s.nz = 8;
+  World w;
+  build_box_specimen(w, s);
+  UniaxialSettings t;
+  t.max_strain = 2e-3;
+  t.area = (2 * s.radius * s.nx) * (2 * s.radius * s.ny);
+  const UniaxialResult r = run_uniaxial(w, t);
+  const ElasticFit fit = fit_elastic(r.history);
+  REQUIRE(fit.points >= 5);
+  // The test is quasi-static (platen speed / wave speed ~ 1e-5), so the only deviation from the
+  // static column stiffness is the damped start-up transient: tolerance 1 %.
+  CHECK(fit.young == Approx(box_specimen_modulus(s)).epsilon(0.01));
+  CHECK(fit.r2 > 0.9999);  // linear elastic
+  CHECK(w.cracks.empty());  // far below the strength
+}

@@ -1,0 +1,75 @@
+// test_determinism.cpp: the determinism contract. The same scene gives bitwise the same
+// trajectory and crack catalogue at 1, 2 and 3 worker threads: forces are written per
+// interaction and gathered per particle in a fixed order, so no sum depends on the schedule.
+#include <catch2/catch.hpp>
+#include <cstring>
+#include <random>
+
+#include <tbb/task_arena.h>
+
+#include "kernels/bonding.hpp"
+#include "worlds.hpp"
+
+using namespace gf;
+
+namespace {
+
+// A jittered, polydisperse bonded block crushed fast between platens with weak bonds, so that
+// contacts form, slide and bonds break in both modes within a few thousand steps.
+World crushed_block() {
+  World w;
+  w.materials.bond.tensile_strength = 2e6;
+  w.materials.bond.cohesion = 2e6;
+  std::mt19937_64 rng(7);
+  auto unit = [&] { return static_cast<double>(rng() >> 11) * 0x1.0p-53; };
+  const double R = 0.25e-3, d = 2 * R;
+  const int n = 9;
+  for (int k = 0; k < 2 * n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i)
+        w.add_particle({R + d * i + 0.05 * R * unit(), R + d * j + 0.05 * R * unit(), R + d * k},
+                       R * (0.9 + 0.1 * unit()));
+  w.add_wall("bottom", WallKind::Platen, {0, 0, 0}, {0, 0, 1}, 0.0);
+  w.add_wall("top", WallKind::Platen, {0, 0, d * 2 * n}, {0, 0, -1}, 0.0);
+  install_bonds(w, 0.3 * R);
+  w.walls.velocity[0] = {0, 0, 0.5};
+  w.walls.velocity[1] = {0, 0, -0.5};
+  return w;
+}
+
+template <class T>
+void hash_bytes(uint64_t& h, const std::vector<T>& v) {
+  const auto* p = reinterpret_cast<const unsigned char*>(v.data());
+  for (size_t k = 0; k < v.size() * sizeof(T); ++k) h = (h ^ p[k]) * 1099511628211ull;  // FNV-1a
+}
+
+uint64_t run_and_hash(int threads, size_t& cracks) {
+  World w = crushed_block();
+  tbb::task_arena arena(threads);
+  arena.execute([&] { test::run_steps(w, 3000); });
+  uint64_t h = 1469598103934665603ull;
+  hash_bytes(h, w.particles.position);
+  hash_bytes(h, w.particles.velocity);
+  hash_bytes(h, w.particles.spin);
+  hash_bytes(h, w.bonds.normal_force);
+  for (const auto& c : w.cracks) {
+    h = (h ^ c.step) * 1099511628211ull;
+    h = (h ^ c.id1) * 1099511628211ull;
+    h = (h ^ static_cast<uint64_t>(c.mode)) * 1099511628211ull;
+  }
+  cracks = w.cracks.size();
+  return h;
+}
+
+}  // namespace
+
+TEST_CASE("trajectory and cracks are bitwise identical at 1, 2 and 3 threads", "[determinism]") {
+  size_t c1 = 0, c2 = 0, c3 = 0;
+  const uint64_t h1 = run_and_hash(1, c1);
+  const uint64_t h2 = run_and_hash(2, c2);
+  const uint64_t h3 = run_and_hash(3, c3);
+  CHECK(c1 > 10);  // the scene must exercise breakage, or the check proves little
+  CHECK(h1 == h2);
+  CHECK(h1 == h3);
+  CHECK(c1 == c2);
+}

@@ -1,0 +1,176 @@
+// test_parallel_bond.cpp: a single parallel bond between two kinematic balls, loaded in tension,
+// shear, twist and bending. Elastic response against kn A dn, ks A ds, ks J dtheta, kn I dtheta
+// (eq. 2.3), and failure at the stated strength in the stated mode, not before (eq. 2.4-2.5).
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "kernels/bonding.hpp"
+#include "kernels/parallel_bond.hpp"
+#include "worlds.hpp"
+
+using namespace gf;
+
+namespace {
+
+constexpr double kR = 0.25e-3;
+constexpr double kDt = 1e-7;
+
+BondMaterial weak_bond(double tensile, double cohesion) {
+  BondMaterial b;
+  b.modulus = 424e6;
+  b.stiffness_ratio = 1.175;
+  b.tensile_strength = tensile;
+  b.cohesion = cohesion;
+  return b;
+}
+
+World make_pair(const BondMaterial& b) {
+  World w = test::bonded_pair(kR, b);
+  w.integration.fixed_dt = kDt;
+  REQUIRE(install_bonds(w, 1e-9) == 1);
+  return w;
+}
+
+// Force on ball 2 and torque on ball 2 from the bond slot (the gather of this 2-ball world).
+Vec3 force_on_2(const World& w) { return w.particles.force[1]; }
+Vec3 torque_on_2(const World& w) { return w.particles.torque[1]; }
+
+// Steps until the bond breaks or max_steps; returns the number of steps it stayed intact.
+uint64_t steps_until_break(World& w, uint64_t max_steps) {
+  for (uint64_t k = 1; k <= max_steps; ++k) {
+    step(w);
+    if (w.bonds.state[0] != BondState::Intact) return k - 1;
+  }
+  return max_steps;
+}
+
+}  // namespace
+
+TEST_CASE("bond in tension: F = kn A dn, breaks in tension at sigma_c", "[analytic][bond]") {
+  const double sigma_c = 5e6, v = 1e-3;
+  World w = make_pair(weak_bond(sigma_c, 1e9));
+  w.particles.velocity[1] = {v, 0, 0};
+  const BondGeometry g = bond_geometry(1.0, kR, kR);
+  const double kn = 424e6 / (2 * kR);
+  for (int k = 1; k <= 50; ++k) {
+    step(w);
+    const double dn = v * kDt * k;  // opening after k increments
+    // The stretch is L0 - |x2 - x1|, two lengths of 5e-4 m known to an ulp (~1e-19 m), against
+    // dn >= 1e-10 m: relative round-off below 1e-8.
+    CHECK(force_on_2(w).x == Approx(-kn * g.area * dn).epsilon(1e-8));
+    CHECK(std::fabs(force_on_2(w).y) < 1e-18);
+  }
+  // sigma = kn dn reaches sigma_c at increment ceil(sigma_c / (kn v dt)).
+  World w2 = make_pair(weak_bond(sigma_c, 1e9));
+  w2.particles.velocity[1] = {v, 0, 0};
+  const uint64_t expected = static_cast<uint64_t>(std::ceil(sigma_c / (kn * v * kDt)));
+  const uint64_t intact = steps_until_break(w2, 10 * expected);
+  CHECK(intact + 1 == expected);
+  REQUIRE(w2.cracks.size() == 1);
+  CHECK(w2.cracks[0].mode == BondState::Tensile);
+  CHECK(w2.cracks[0].sigma >= sigma_c);
+  CHECK(w2.cracks[0].sigma < sigma_c * (1.0 + 1.0 / expected));  // within one increment
+  CHECK(w2.cracks[0].size == Approx(kR));
+  const double gap = w2.particles.position[1].x - w2.particles.position[0].x - 2 * kR;
+  CHECK(w2.cracks[0].position.x == Approx(kR + 0.5 * gap).epsilon(1e-10));  // x_c mid-gap
+  step(w2);
+  CHECK(norm(force_on_2(w2)) == 0.0);  // after failure: no bond force, contact open
+}
+
+TEST_CASE("bond in shear: Fs = ks A ds, breaks in shear at c", "[analytic][bond]") {
+  const double cohesion = 4e6, v = 1e-3;
+  World w = make_pair(weak_bond(1e9, cohesion));
+  w.particles.velocity[1] = {0, v, 0};
+  const BondGeometry g = bond_geometry(1.0, kR, kR);
+  const double ks = 424e6 / (2 * kR) / 1.175;
+  for (int k = 1; k <= 50; ++k) {
+    step(w);
+    const double ds = v * kDt * k;
+    // The normal turns by ds/2R ~ 1e-7 rad: second-order effects ~1e-14; tolerance 1e-8.
+    CHECK(force_on_2(w).y == Approx(-ks * g.area * ds).epsilon(1e-8));
+  }
+  // Shear force at the contact point gives each ball a torque |Fs| R about z (eq. 0 assembly).
+  CHECK(torque_on_2(w).z == Approx(-kR * force_on_2(w).y).epsilon(1e-6));
+  World w2 = make_pair(weak_bond(1e9, cohesion));
+  w2.particles.velocity[1] = {0, v, 0};
+  const uint64_t expected = static_cast<uint64_t>(std::ceil(cohesion / (ks * v * kDt)));
+  const uint64_t intact = steps_until_break(w2, 10 * expected);
+  CHECK(intact + 1 == Approx(expected).margin(1));  // normal rotation shifts by <= 1 increment
+  REQUIRE(w2.cracks.size() == 1);
+  CHECK(w2.cracks[0].mode == BondState::Shear);
+  CHECK(w2.cracks[0].tau >= cohesion);
+}
+
+TEST_CASE("bond in twist: Mt = ks J dtheta, breaks in shear at tau = |Mt| R / J", "[analytic][bond]") {
+  const double cohesion = 4e6, omega = 1.0;
+  World w = make_pair(weak_bond(1e9, cohesion));
+  w.particles.spin[1] = {omega, 0, 0};  // about the bond axis
+  const BondGeometry g = bond_geometry(1.0, kR, kR);
+  const double ks = 424e6 / (2 * kR) / 1.175;
+  for (int k = 1; k <= 50; ++k) {
+    step(w);
+    const double theta = omega * kDt * k;
+    CHECK(torque_on_2(w).x == Approx(-ks * g.polar * theta).epsilon(1e-10));
+    CHECK(norm(force_on_2(w)) < 1e-15);  // a twist about the axis moves no contact point
+  }
+  World w2 = make_pair(weak_bond(1e9, cohesion));
+  w2.particles.spin[1] = {omega, 0, 0};
+  // tau = ks J theta R / J = ks R theta.
+  const uint64_t expected = static_cast<uint64_t>(std::ceil(cohesion / (ks * kR * omega * kDt)));
+  CHECK(steps_until_break(w2, 10 * expected) + 1 == expected);
+  REQUIRE(w2.cracks.size() == 1);
+  CHECK(w2.cracks[0].mode == BondState::Shear);
+}
+
+TEST_CASE("bond in bending: Mb = kn I dtheta, breaks in tension at sigma = |Mb| R / I", "[analytic][bond]") {
+  const double sigma_c = 5e6, omega = 1.0;
+  World w = make_pair(weak_bond(sigma_c, 1e9));
+  // Opposite spins about z: relative rotation 2 omega, and the contact points move together
+  // (no shear): pure bending.
+  w.particles.spin[0] = {0, 0, -omega};
+  w.particles.spin[1] = {0, 0, omega};
+  const BondGeometry g = bond_geometry(1.0, kR, kR);
+  const double kn = 424e6 / (2 * kR);
+  for (int k = 1; k <= 50; ++k) {
+    step(w);
+    const double theta = 2 * omega * kDt * k;
+    CHECK(torque_on_2(w).z == Approx(-kn * g.inertia * theta).epsilon(1e-10));
+    CHECK(w.particles.torque[0].z == Approx(-torque_on_2(w).z).epsilon(1e-10));
+    CHECK(norm(force_on_2(w)) < 1e-15);
+  }
+  World w2 = make_pair(weak_bond(sigma_c, 1e9));
+  w2.particles.spin[0] = {0, 0, -omega};
+  w2.particles.spin[1] = {0, 0, omega};
+  // sigma = kn I theta R / I = kn R theta, theta = 2 omega dt k.
+  const uint64_t expected = static_cast<uint64_t>(std::ceil(sigma_c / (kn * kR * 2 * omega * kDt)));
+  CHECK(steps_until_break(w2, 10 * expected) + 1 == expected);
+  REQUIRE(w2.cracks.size() == 1);
+  CHECK(w2.cracks[0].mode == BondState::Tensile);
+}
+
+TEST_CASE("moment factor enters only the stress check", "[unit][bond]") {
+  // eq. 2.4 / pitfall 8: beta scales the moment term of sigma and tau, not the moment.
+  const BondGeometry g = bond_geometry(1.0, kR, kR);
+  const Vec3 mb{0, 0, 1e-5};
+  const BondStresses full = bond_stresses(0.0, {}, 0.0, mb, g.radius, g.area, g.inertia, g.polar, 1.0);
+  const BondStresses half = bond_stresses(0.0, {}, 0.0, mb, g.radius, g.area, g.inertia, g.polar, 0.5);
+  CHECK(half.sigma == Approx(0.5 * full.sigma));
+  CHECK(full.sigma == Approx(1e-5 * g.radius / g.inertia));
+  // Shear envelope: compression raises it, tension side capped at sigma_c (eq. 2.5).
+  const double phi = 0.5;
+  CHECK(bond_shear_strength(10e6, phi, -5e6, 8e6) == Approx(10e6 + 5e6 * std::tan(phi)));
+  CHECK(bond_shear_strength(10e6, phi, 20e6, 8e6) == Approx(10e6 - 8e6 * std::tan(phi)));
+}
+
+TEST_CASE("bond strain energy matches the elastic work", "[analytic][bond]") {
+  // Pulling at constant speed: work = 1/2 kn A dn^2 = E_b (eq. 2.5).
+  World w = make_pair(weak_bond(1e9, 1e9));
+  w.particles.velocity[1] = {1e-3, 0, 0};
+  test::run_steps(w, 20);
+  const auto& B = w.bonds;
+  const double dn = 1e-3 * kDt * 20;
+  const double e = bond_strain_energy(B.normal_force[0], B.shear_force[0], B.twist_moment[0],
+                                      B.bend_moment[0], B.kn[0], B.ks[0], B.area[0], B.inertia[0], B.polar[0]);
+  // Squared stretch: twice the 1e-8 relative round-off of the stretch (see the tension test).
+  CHECK(e == Approx(0.5 * B.kn[0] * B.area[0] * dn * dn).epsilon(2e-8));
+}

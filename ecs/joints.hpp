@@ -21,6 +21,8 @@ struct JointPlaneTable {
   std::vector<double> kn, ks;       // (n) stiffness per area, Pa/m
   std::vector<double> friction;     // (n)
   std::vector<double> dilation;     // (n) dilation angle, rad
+  std::vector<std::vector<uint64_t>> face_balls;  // (n) sorted stable ids of balls on activated pre-cracks
+  std::vector<std::vector<uint64_t>> kept_bonds;  // (n) sorted keys id1<<32|id2 of crossing bonds left intact
 
   size_t size() const { return point.size(); }
 };

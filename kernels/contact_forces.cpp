@@ -8,6 +8,21 @@
 #include "kernels/systems.hpp"
 
 namespace gf {
+namespace {
+
+// A linear contact that is not touching (overlap g_r - g <= 0) carries no force and forgets its
+// shear history (eq. 1.2 step 3); only the normal is kept. This is exactly what the law returns
+// for it, written without the relative motion and the history rotation, which it does not use.
+inline void write_inactive_linear(ContactTable& C, ForceStore& S, size_t c, size_t base, const Vec3& n) {
+  C.shear_force[c] = Vec3{};
+  C.normal[c] = n;
+  C.normal_force[c] = 0.0;
+  S.force[base + c] = Vec3{};
+  S.torque1[base + c] = Vec3{};
+  S.torque2[base + c] = Vec3{};
+}
+
+}  // namespace
 
 void compute_contact_forces(World& world) {
   const auto& P = world.particles;
@@ -24,6 +39,10 @@ void compute_contact_forces(World& world) {
       const double dist = norm(d);
       const Vec3 n = (1.0 / dist) * d;                 // from 1 to 2
       const double gap = dist - (R1 + R2);             // g = d - (R1 + R2)
+      if (C.law[c] == ContactLaw::Linear && C.ref_gap[c] - gap <= 0.0) {
+        write_inactive_linear(C, S, c, base, n);       // eq. 1.2 step 3: Fn = Fs = 0
+        continue;
+      }
       const Vec3 xc = x1 + (R1 + 0.5 * gap) * n;       // x_c midway through the overlap
       const Vec3 dd = relative_displacement(P.velocity[a], P.spin[a], x1, P.velocity[b],
                                             P.spin[b], x2, xc, dt);

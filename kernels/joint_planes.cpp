@@ -1,12 +1,19 @@
-// joint_planes.cpp: joint-plane crossing test and smooth-joint assignment of new contacts.
+// joint_planes.cpp: joint-plane crossing test, smooth-joint stiffness and assignment of rows.
 #include "kernels/joint_planes.hpp"
 
 #include <algorithm>
 #include <cmath>
-
-#include "kernels/parallel_bond.hpp"
+#include <numbers>
+#include <stdexcept>
 
 namespace gf {
+namespace {
+
+bool contains(const std::vector<uint64_t>& sorted, uint64_t key) {
+  return std::binary_search(sorted.begin(), sorted.end(), key);
+}
+
+}  // namespace
 
 bool segment_crosses_joint(const JointPlaneTable& J, size_t jp, const Vec3& x1, const Vec3& x2) {
   const Vec3 n = J.normal[jp];
@@ -25,27 +32,64 @@ bool segment_crosses_joint(const JointPlaneTable& J, size_t jp, const Vec3& x1, 
   }
 }
 
-void assign_joint_law(World& world, size_t c) {
+uint64_t joint_pair_key(uint64_t id1, uint64_t id2) {
+  if (id1 > 0xffffffffull || id2 > 0xffffffffull)
+    throw std::out_of_range("joint pair key: ball id above 2^32");
+  return (std::min(id1, id2) << 32) | std::max(id1, id2);
+}
+
+JointStiffness joint_stiffness(const World& world, size_t jp, uint32_t a, uint32_t b) {
   const auto& J = world.joints;
-  if (J.size() == 0) return;
+  const auto& P = world.particles;
+  const auto& M = world.materials;
+  const double R1 = P.radius[a], R2 = P.radius[b];
+  const double R = M.joint.radius_multiplier * std::min(R1, R2);
+  JointStiffness s;
+  s.area = std::numbers::pi * R * R;  // sj area A = pi R^2 (section 3.1)
+  double kn = J.kn[jp], ks = J.ks[jp];
+  if (kn <= 0.0) kn = M.bond.modulus / (R1 + R2);  // eq. 2.2: kn_bar = E_bar*/L
+  if (ks <= 0.0) ks = M.bond.stiffness_ratio > 0.0 ? kn / M.bond.stiffness_ratio : 0.0;
+  s.kn = kn * s.area;
+  s.ks = ks * s.area;
+  return s;
+}
+
+void make_smooth_joint(World& world, size_t c, size_t jp, double ref_separation, const Vec3& shear) {
   auto& C = world.contacts;
   const auto& P = world.particles;
   const uint32_t a = C.i[c], b = C.j[c];
+  const JointStiffness s = joint_stiffness(world, jp, a, b);
+  Vec3 nj = world.joints.normal[jp];
+  if (dot(nj, P.position[b] - P.position[a]) < 0.0) nj = -nj;  // n_j . n >= 0 (section 3.1)
+  C.law[c] = ContactLaw::SmoothJoint;
+  C.joint[c] = static_cast<uint32_t>(jp);
+  C.kn[c] = s.kn;
+  C.ks[c] = s.ks;
+  C.friction[c] = world.joints.friction[jp];
+  C.ref_gap[c] = ref_separation;  // the SJ row keeps u_ref in the reference-gap column
+  C.shear_force[c] = shear;
+  C.normal[c] = nj;
+  C.normal_force[c] = 0.0;
+}
+
+void assign_joint_law(World& world, size_t c) {
+  const auto& J = world.joints;
+  if (J.size() == 0) return;
+  const auto& C = world.contacts;
+  const auto& P = world.particles;
+  const uint32_t a = C.i[c], b = C.j[c];
   for (size_t jp = 0; jp < J.size(); ++jp) {
+    if (jp >= J.face_balls.size() || J.face_balls[jp].empty()) continue;  // nothing activated
     if (!segment_crosses_joint(J, jp, P.position[a], P.position[b])) continue;
-    const double R = world.materials.joint.radius_multiplier * std::min(P.radius[a], P.radius[b]);
-    const double area = 3.14159265358979323846 * R * R;  // sj area A = pi R^2 (section 3.1)
+    if (!contains(J.face_balls[jp], P.id[a]) && !contains(J.face_balls[jp], P.id[b])) continue;
+    if (jp < J.kept_bonds.size() && contains(J.kept_bonds[jp], joint_pair_key(P.id[a], P.id[b])))
+      continue;
     const Vec3 branch = P.position[b] - P.position[a];
-    Vec3 nj = J.normal[jp];
-    if (dot(nj, branch) < 0.0) nj = -nj;
-    C.law[c] = ContactLaw::SmoothJoint;
-    C.joint[c] = static_cast<uint32_t>(jp);
-    C.kn[c] = J.kn[jp] * area;
-    C.ks[c] = J.ks[jp] * area;
-    C.friction[c] = J.friction[jp];
-    C.ref_gap[c] = dot(branch, nj);  // u_ref = current separation: starts force-free
-    C.shear_force[c] = Vec3{};
-    C.normal[c] = nj;
+    const double u = std::fabs(dot(branch, J.normal[jp]));
+    // u_ref = (R1 + R2) (e . n_j), the separation along n_j at which the balls touch on their
+    // current centre line e: overlap = -g (e . n_j), the surface gap projected on the joint
+    // normal, which does not depend on when the neighbour list created the row.
+    make_smooth_joint(world, c, jp, u * (P.radius[a] + P.radius[b]) / norm(branch), Vec3{});
     return;
   }
 }

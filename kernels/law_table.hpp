@@ -30,7 +30,7 @@ struct ContactFrame {
 };
 
 // Computes the force on body 2 for contact row c and updates the row's history columns.
-inline Vec3 apply_contact_law(ContactTable& C, size_t c, const ContactFrame& f,
+[[gnu::always_inline]] inline Vec3 apply_contact_law(ContactTable& C, size_t c, const ContactFrame& f,
                               const JointPlaneTable& joints) {
   switch (C.law[c]) {
     case ContactLaw::SmoothJoint: {

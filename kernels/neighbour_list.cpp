@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 #include <tbb/parallel_reduce.h>
 
 #include "kernels/broadphase.hpp"
@@ -23,6 +24,20 @@ double default_skin(const World& world) {
   return 0.2 * *std::min_element(r.begin(), r.end());
 }
 
+// First row of `old` whose key (i, j) is not below (a, b); the rows are sorted by (i, j).
+size_t lower_bound_pair(const ContactTable& old, uint32_t a, uint32_t b) {
+  size_t lo = 0, hi = old.size();
+  while (lo < hi) {
+    const size_t mid = lo + (hi - lo) / 2;
+    if (old.i[mid] < a || (old.i[mid] == a && old.j[mid] < b)) lo = mid + 1;
+    else hi = mid;
+  }
+  return lo;
+}
+
+// New rows for the candidate pairs; a pair already in the old table keeps its row's history.
+// Parallel over blocks of rows: each block finds its start in the old table by binary search,
+// then merges linearly; every row is written by one task only.
 void merge_ball_contacts(World& world, const PairList& pairs) {
   const auto& P = world.particles;
   const auto& M = world.materials.contact;
@@ -31,65 +46,95 @@ void merge_ball_contacts(World& world, const PairList& pairs) {
   const size_t n = pairs.size();
   C.i = pairs.i;
   C.j = pairs.j;
-  C.law.assign(n, ContactLaw::Linear);
-  C.kn.resize(n); C.ks.resize(n); C.friction.resize(n); C.ref_gap.assign(n, 0.0);
-  C.shear_force.assign(n, Vec3{}); C.normal.resize(n); C.joint.assign(n, kNoJoint);
-  C.normal_force.assign(n, 0.0);
-  std::vector<size_t> fresh;
-  size_t o = 0;
-  for (size_t c = 0; c < n; ++c) {
-    const uint32_t a = C.i[c], b = C.j[c];
-    while (o < old.size() && (old.i[o] < a || (old.i[o] == a && old.j[o] < b))) ++o;
-    if (o < old.size() && old.i[o] == a && old.j[o] == b) {  // surviving pair keeps its history
-      C.law[c] = old.law[o]; C.kn[c] = old.kn[o]; C.ks[c] = old.ks[o];
-      C.friction[c] = old.friction[o]; C.ref_gap[c] = old.ref_gap[o];
-      C.shear_force[c] = old.shear_force[o]; C.normal[c] = old.normal[o];
-      C.joint[c] = old.joint[o]; C.normal_force[c] = old.normal_force[o];
-      continue;
+  C.law.resize(n); C.kn.resize(n); C.ks.resize(n); C.friction.resize(n); C.ref_gap.resize(n);
+  C.shear_force.resize(n); C.normal.resize(n); C.joint.resize(n); C.normal_force.resize(n);
+  std::vector<uint8_t> fresh(n, 0);
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 4096), [&](const auto& range) {
+    if (range.empty()) return;
+    size_t o = lower_bound_pair(old, C.i[range.begin()], C.j[range.begin()]);
+    for (size_t c = range.begin(); c != range.end(); ++c) {
+      const uint32_t a = C.i[c], b = C.j[c];
+      while (o < old.size() && (old.i[o] < a || (old.i[o] == a && old.j[o] < b))) ++o;
+      if (o < old.size() && old.i[o] == a && old.j[o] == b) {  // surviving pair keeps its history
+        C.law[c] = old.law[o]; C.kn[c] = old.kn[o]; C.ks[c] = old.ks[o];
+        C.friction[c] = old.friction[o]; C.ref_gap[c] = old.ref_gap[o];
+        C.shear_force[c] = old.shear_force[o]; C.normal[c] = old.normal[o];
+        C.joint[c] = old.joint[o]; C.normal_force[c] = old.normal_force[o];
+        continue;
+      }
+      const double R1 = P.radius[a], R2 = P.radius[b];
+      C.law[c] = ContactLaw::Linear;
+      C.kn[c] = deformability_kn(M.modulus, std::min(R1, R2), R1 + R2);
+      C.ks[c] = M.stiffness_ratio > 0.0 ? C.kn[c] / M.stiffness_ratio : 0.0;
+      C.friction[c] = M.friction;
+      C.ref_gap[c] = 0.0;
+      C.shear_force[c] = Vec3{};
+      const Vec3 d = P.position[b] - P.position[a];
+      C.normal[c] = (1.0 / norm(d)) * d;
+      C.joint[c] = kNoJoint;
+      C.normal_force[c] = 0.0;
+      fresh[c] = 1;
     }
-    const double R1 = P.radius[a], R2 = P.radius[b];
-    C.kn[c] = deformability_kn(M.modulus, std::min(R1, R2), R1 + R2);
-    C.ks[c] = M.stiffness_ratio > 0.0 ? C.kn[c] / M.stiffness_ratio : 0.0;
-    C.friction[c] = M.friction;
-    const Vec3 d = P.position[b] - P.position[a];
-    C.normal[c] = (1.0 / norm(d)) * d;
-    fresh.push_back(c);
-  }
+  });
   world.contacts = std::move(C);
-  for (size_t c : fresh) assign_joint_law(world, c);  // new contacts across a flaw (3.3 step 4)
+  if (world.joints.size() == 0) return;
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 4096), [&](const auto& range) {
+    for (size_t c = range.begin(); c != range.end(); ++c)  // new contacts across a flaw (3.3 step 4)
+      if (fresh[c]) assign_joint_law(world, c);              // writes row c only
+  });
 }
 
+// Ball-wall candidates (gap < skin), brute force over the few walls. Parallel and deterministic:
+// count per ball, prefix sum, fill at the offsets; rows come out sorted by (ball, wall), and a
+// row already in the old table (found by binary search on its ball) keeps its history.
 void merge_wall_contacts(World& world, double skin) {
   const auto& P = world.particles;
   const auto& W = world.walls;
   const auto& M = world.materials.wall;
   const WallContactTable& old = world.wall_contacts;
+  const size_t n = P.size();
+  auto near_wall = [&](uint32_t a, uint32_t w) {
+    return dot(P.position[a] - W.point[w], W.normal[w]) - P.radius[a] < skin;
+  };
+  std::vector<uint32_t> start(n + 1, 0);
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 4096), [&](const auto& range) {
+    for (size_t a = range.begin(); a != range.end(); ++a)
+      for (uint32_t w = 0; w < W.size(); ++w) start[a + 1] += near_wall(static_cast<uint32_t>(a), w);
+  });
+  for (size_t a = 0; a < n; ++a) start[a + 1] += start[a];
+  const size_t m = start[n];
   WallContactTable C;
-  size_t o = 0;
-  for (uint32_t a = 0; a < P.size(); ++a) {
-    for (uint32_t w = 0; w < W.size(); ++w) {
-      const double gap = dot(P.position[a] - W.point[w], W.normal[w]) - P.radius[a];
-      if (gap >= skin) continue;
-      while (o < old.size() && (old.ball[o] < a || (old.ball[o] == a && old.wall[o] < w))) ++o;
-      C.ball.push_back(a);
-      C.wall.push_back(w);
-      if (o < old.size() && old.ball[o] == a && old.wall[o] == w) {
-        C.kn.push_back(old.kn[o]); C.ks.push_back(old.ks[o]); C.friction.push_back(old.friction[o]);
-        C.ref_gap.push_back(old.ref_gap[o]); C.shear_force.push_back(old.shear_force[o]);
-        C.normal.push_back(old.normal[o]); C.normal_force.push_back(old.normal_force[o]);
-        continue;
+  C.ball.resize(m); C.wall.resize(m); C.kn.resize(m); C.ks.resize(m); C.friction.resize(m);
+  C.ref_gap.resize(m); C.shear_force.resize(m); C.normal.resize(m); C.normal_force.resize(m);
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 4096), [&](const auto& range) {
+    for (size_t ball = range.begin(); ball != range.end(); ++ball) {
+      if (start[ball] == start[ball + 1]) continue;
+      const uint32_t a = static_cast<uint32_t>(ball);
+      size_t o = std::lower_bound(old.ball.begin(), old.ball.end(), a) - old.ball.begin();
+      size_t c = start[a];
+      for (uint32_t w = 0; w < W.size(); ++w) {
+        if (!near_wall(a, w)) continue;
+        while (o < old.size() && old.ball[o] == a && old.wall[o] < w) ++o;
+        C.ball[c] = a;
+        C.wall[c] = w;
+        if (o < old.size() && old.ball[o] == a && old.wall[o] == w) {  // keeps its history
+          C.kn[c] = old.kn[o]; C.ks[c] = old.ks[o]; C.friction[c] = old.friction[o];
+          C.ref_gap[c] = old.ref_gap[o]; C.shear_force[c] = old.shear_force[o];
+          C.normal[c] = old.normal[o]; C.normal_force[c] = old.normal_force[o];
+        } else {
+          const double R = P.radius[a];
+          C.kn[c] = deformability_kn(M.modulus, R, R);  // facet: r = L = R_ball
+          C.ks[c] = M.stiffness_ratio > 0.0 ? C.kn[c] / M.stiffness_ratio : 0.0;
+          C.friction[c] = W.friction[w];
+          C.ref_gap[c] = 0.0;
+          C.shear_force[c] = Vec3{};
+          C.normal[c] = -W.normal[w];
+          C.normal_force[c] = 0.0;
+        }
+        ++c;
       }
-      const double R = P.radius[a];
-      const double kn = deformability_kn(M.modulus, R, R);  // facet: r = L = R_ball
-      C.kn.push_back(kn);
-      C.ks.push_back(M.stiffness_ratio > 0.0 ? kn / M.stiffness_ratio : 0.0);
-      C.friction.push_back(W.friction[w]);
-      C.ref_gap.push_back(0.0);
-      C.shear_force.push_back(Vec3{});
-      C.normal.push_back(-W.normal[w]);
-      C.normal_force.push_back(0.0);
     }
-  }
+  });
   world.wall_contacts = std::move(C);
 }
 

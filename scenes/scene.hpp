@@ -12,32 +12,40 @@
 namespace gf {
 
 struct GrainSpec {
-  std::string shape = "hex_prism";  // hex_prism | cylinder | box | mesh
+  std::string shape = "hex_prism";  // hex_prism | cylinder | box | mesh | lattice
   double height = 11.40e-3;         // prism / cylinder height, m
-  double side = 5.70e-3;            // hexagon side, m
+  double side = 5.70e-3;            // hexagon side, m (corners at angles 0, 60, ... deg from x)
   double radius = 0.0;              // cylinder radius, m
-  Vec3 box_size;                    // box edges, m
+  Vec3 box_size;                    // box edges along x, y, z, m
   bool perforated = false;          // seven perforations of the real grain
   double hole_diameter = 0.0;       // m
   double hole_circle_radius = 0.0;  // distance of the six outer holes from the axis, m
+  double hole_angle = 0.0;          // angle of the first outer hole from the x axis, rad
   std::string mesh_file;            // STL/OBJ for shape = mesh
+  double mesh_voxel = 0.0;          // level-set voxel for shape = mesh, m (0: 1/100 smallest edge)
+  uint32_t lattice_nx = 8, lattice_ny = 8, lattice_nz = 12;  // balls per axis, shape = lattice
 };
 
 struct PackingSpec {
   double radius_min = 0.20e-3;      // m
   double radius_ratio = 1.5;        // Rmax / Rmin
-  double porosity = 0.2595;         // target porosity
+  double porosity = 0.2595;         // target porosity (definition: porosity_definition)
+  // "mean_radius": N = (1 - n) V / (4/3 pi Rmean^3), the P&C 2004 / paper ball count;
+  // "ball_volume": N = (1 - n) V / <4/3 pi R^3>, porosity = 1 - sum of ball volumes / V.
+  std::string porosity_definition = "mean_radius";
   uint64_t seed = 1;
-  double isotropic_stress = 0.1e6;  // locked-in stress target before bonding, Pa
-  double bond_gap = 0.0;            // bond pairs with gap <= this (relative to mean radius)
+  double bond_gap = 1e-6;           // bond pairs with gap <= bond_gap * mean radius (P&C 2004)
+  double equilibrium_ratio = 1e-3;  // settle until mean unbalanced / mean contact force < this
+  uint64_t max_settle_steps = 20000;  // cap on the settling cycles
+  uint32_t min_contacts = 3;        // floaters have fewer contacts than this
 };
 
 struct LoadingSpec {
   double platen_speed = 5.7e-3;     // each platen, m/s
-  double platen_friction = 0.0;
   double max_strain = 0.05;
   double post_peak_fraction = 0.8;
   double density_scaling = 1.0;     // inertial mass factor (1: off)
+  double local_damping = 0.7;       // PFC local damping alpha
 };
 
 struct OutputSpec {
@@ -47,19 +55,24 @@ struct OutputSpec {
   bool plots = true;
 };
 
-// A defect joint plane (bpm-physics.md section 3.3).
+// A defect joint plane (bpm-physics.md section 3.3; built by scenes/joint_builder.hpp).
+// Of the bonded contacts whose centre line crosses the plane inside its extent, the fraction
+// activated_ratio (exactly round(ratio N), chosen with `seed`) lose their bond and become
+// smooth-joint contacts; the rest stay bonded.
 struct JointSpec {
-  std::string name;
-  Vec3 point, normal;
+  std::string name;                 // for messages and outputs
+  Vec3 point;                       // a point of the plane, m
+  Vec3 normal;                      // plane normal (any length > 0)
   std::string extent = "infinite";  // infinite | disc | rectangle
-  double radius = 0.0;              // disc radius, m
-  Vec3 axis_u;                      // rectangle in-plane axis
-  double half_u = 0.0, half_v = 0.0;  // rectangle half sizes, m
-  double activated_ratio = 0.0;     // fraction of crossing bonded contacts turned smooth-joint
-  uint64_t seed = 1;
-  double normal_stiffness = 0.0, shear_stiffness = 0.0;  // Pa/m
-  double friction = 0.1;
-  double dilation = 0.0;            // rad
+  double radius = 0.0;              // disc radius about `point`, m
+  Vec3 axis_u;                      // rectangle in-plane axis (projected into the plane)
+  double half_u = 0.0, half_v = 0.0;  // rectangle half sizes along axis_u and normal x axis_u, m
+  double activated_ratio = 0.0;     // in [0, 1]
+  uint64_t seed = 1;                // choice of the activated contacts
+  double normal_stiffness = 0.0;    // sj_kn, Pa/m (0: bond's E_bar*/(R1+R2), eq. 2.2)
+  double shear_stiffness = 0.0;     // sj_ks, Pa/m (0: sj_kn / kappa_bar*)
+  double friction = 0.1;            // sj_fric (below the ball-ball 0.5: a smooth flaw)
+  double dilation = 0.0;            // sj_da, rad
 };
 
 struct SceneDescription {

@@ -17,6 +17,10 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   const std::vector<gf::cli::Runner> runners = {
       gf::cli::add_run_command(app),
+      gf::cli::add_check_command(app),
+      gf::cli::add_mesh_command(app),
+      gf::cli::add_study_command(app),
+      gf::cli::add_calibrate_command(app),
   };
   try {
     app.parse(argc, argv);

@@ -1,63 +1,51 @@
-// cmd_run.cpp: `grainfrac run`: build a specimen and crush it between platens, writing the run
-// folder (history.csv, cracks.csv, summary.json).
-#include <chrono>
+// cmd_run.cpp: `grainfrac run [SCENE]`: build the scene's specimen and crush it between the
+// platens (tools/lib/run_case.hpp), writing its run folder. Without a scene it runs the built-in
+// paper scene (the values of scenes/paper/intact.toml).
 #include <cstdio>
-#include <filesystem>
+#include <iostream>
 #include <memory>
 
-#include "scenes/box_specimen.hpp"
+#include "scenes/scene_file.hpp"
 #include "tools/commands/commands.hpp"
-#include "tools/lib/elastic_fit.hpp"
-#include "tools/lib/output.hpp"
-#include "tools/lib/progress.hpp"
-#include "tools/lib/uniaxial_test.hpp"
+#include "tools/lib/run_case.hpp"
 
 namespace gf::cli {
 namespace {
 
 struct RunOptions {
-  std::string out = "runs/box";
-  BoxSpecimenSettings box;
-  UniaxialSettings test;
+  std::string scene;
+  std::string out;
+  uint64_t seed = 0;
+  bool seed_given = false;
 };
 
-int run_box(const RunOptions& o) {
-  const auto t0 = std::chrono::steady_clock::now();
-  World world;
-  build_box_specimen(world, o.box);
-  UniaxialSettings test = o.test;
-  test.area = (2.0 * o.box.radius * o.box.nx) * (2.0 * o.box.radius * o.box.ny);
-  ProgressLine line("compression");
-  const UniaxialResult r = run_uniaxial(world, test, [&](double f, const HistoryRow& row) {
-    line.update(f, row.axial_stress, row.tensile_breaks + row.shear_breaks);
-  });
-  line.finish();
-  const ElasticFit fit = fit_elastic(r.history);
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const std::filesystem::path dir(o.out);
-  write_history_csv(dir / "history.csv", r.history);
-  write_cracks_csv(dir / "cracks.csv", world.cracks);
-  nlohmann::json j;
-  j["version"] = GRAINFRAC_VERSION;
-  j["specimen"] = {{"kind", "box lattice"}, {"nx", o.box.nx}, {"ny", o.box.ny}, {"nz", o.box.nz},
-                   {"radius_m", o.box.radius}, {"balls", world.particles.size()},
-                   {"bonds", world.bonds.size()}};
-  j["test"] = {{"platen_speed_m_per_s", test.platen_speed}, {"area_m2", r.area},
-               {"initial_height_m", r.initial_height}, {"stop_reason", r.stop_reason},
-               {"steps", world.clock.step}, {"dt_s", world.clock.dt}};
-  j["results"] = {{"young_modulus_Pa", fit.young}, {"young_fit_r2", fit.r2},
-                  {"fit_window", "least squares, 20-50 % of peak, pre-peak"},
-                  {"analytic_young_modulus_Pa", box_specimen_modulus(o.box)},
-                  {"peak_stress_Pa", r.peak_stress}, {"strain_at_peak", r.strain_at_peak},
-                  {"cracks", world.cracks.size()}};
-  j["wall_time_s"] = wall;
-  write_json(dir / "summary.json", j);
-  std::printf("grainfrac run: %zu balls, %zu bonds, %llu steps, E = %.2f MPa (analytic %.2f MPa), "
-              "peak %.3f MPa, %zu cracks, %.1f s -> %s\n",
-              world.particles.size(), world.bonds.size(),
-              static_cast<unsigned long long>(world.clock.step), fit.young * 1e-6,
-              box_specimen_modulus(o.box) * 1e-6, r.peak_stress * 1e-6, world.cracks.size(), wall,
-              dir.string().c_str());
+int run(const RunOptions& o) {
+  SceneDescription scene;
+  try {
+    scene = o.scene.empty() ? paper_intact_scene() : load_scene_file(o.scene);
+  } catch (const SceneError& e) {
+    std::cerr << "grainfrac run: " << e.what() << '\n';
+    return kExitBadInput;
+  }
+  if (o.seed_given) scene.packing.seed = o.seed;
+  RunCaseOptions opt;
+  opt.folder = o.out;
+  CaseResult r;
+  try {
+    r = run_case(scene, opt);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "grainfrac run: " << scene.source_file << ": " << e.what() << '\n';
+    return kExitBadInput;
+  }
+  std::printf("grainfrac run %s (seed %llu): %zu balls, %zu bonds, porosity %.4f, "
+              "coordination %.2f; E = %.2f MPa, nu = %.3f, peak %.3f MPa at strain %.4f; "
+              "cracks %llu tensile + %llu shear; mechanism %s; %.1f s (genesis %.1f s) -> %s\n",
+              scene.name.c_str(), static_cast<unsigned long long>(r.seed), r.balls, r.bonds,
+              r.genesis.porosity_ball_volume, r.genesis.coordination, r.young * 1e-6, r.poisson,
+              r.peak_stress * 1e-6, r.strain_at_peak,
+              static_cast<unsigned long long>(r.tensile_breaks),
+              static_cast<unsigned long long>(r.shear_breaks), r.mechanism.name.c_str(),
+              r.wall_total_s, r.wall_genesis_s, r.folder.string().c_str());
   return 0;
 }
 
@@ -65,16 +53,14 @@ int run_box(const RunOptions& o) {
 
 Runner add_run_command(CLI::App& app) {
   auto o = std::make_shared<RunOptions>();
-  auto* run = app.add_subcommand("run", "build a bonded specimen and compress it between platens");
-  run->add_option("-o,--out", o->out, "output folder")->capture_default_str();
-  run->add_option("--nx", o->box.nx, "balls along x")->check(CLI::Range(1, 1000))->capture_default_str();
-  run->add_option("--ny", o->box.ny, "balls along y")->check(CLI::Range(1, 1000))->capture_default_str();
-  run->add_option("--nz", o->box.nz, "balls along z")->check(CLI::Range(2, 1000))->capture_default_str();
-  run->add_option("--max-strain", o->test.max_strain, "stop at this axial strain")
-      ->check(CLI::Range(1e-6, 0.5))->capture_default_str();
-  run->add_option("--platen-speed", o->test.platen_speed, "speed of each platen, m/s")
-      ->check(CLI::PositiveNumber)->capture_default_str();
-  return [run, o]() { return *run ? run_box(*o) : -1; };
+  auto* run_cmd = app.add_subcommand(
+      "run", "run a scene end to end (default: the paper's intact grain, scenes/paper/intact.toml)");
+  run_cmd->add_option("scene", o->scene, "scene file (TOML, see scenes/README.md)");
+  run_cmd->add_option("-o,--out", o->out, "output folder (default: the scene's output.folder)");
+  run_cmd->add_option("--seed", o->seed, "packing seed (overrides packing.seed)")
+      ->check(CLI::NonNegativeNumber)
+      ->each([o](const std::string&) { o->seed_given = true; });
+  return [run_cmd, o]() { return *run_cmd ? run(*o) : -1; };
 }
 
 }  // namespace gf::cli

@@ -13,5 +13,9 @@ inline constexpr int kExitBadInput = 2;
 using Runner = std::function<int()>;
 
 Runner add_run_command(CLI::App& app);
+Runner add_check_command(CLI::App& app);
+Runner add_mesh_command(CLI::App& app);
+Runner add_study_command(CLI::App& app);
+Runner add_calibrate_command(CLI::App& app);
 
 }  // namespace gf::cli

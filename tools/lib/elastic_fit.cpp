@@ -43,7 +43,7 @@ ElasticFit fit_elastic(const std::vector<HistoryRow>& history, double lo, double
   const Line e = least_squares(ea, s);
   fit.young = e.slope;
   fit.r2 = e.r2;
-  fit.poisson = -least_squares(ea, el).slope;
+  fit.poisson = least_squares(ea, el).slope;  // eps_l expansion positive, eps_a compression positive
   return fit;
 }
 

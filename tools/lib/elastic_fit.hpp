@@ -1,6 +1,6 @@
 // elastic_fit.hpp: Young's modulus and Poisson's ratio from a stress-strain history, by least
 // squares over the pre-peak rows whose stress lies between lo and hi times the peak
-// (default 20 % to 50 %): E = d(sigma)/d(eps_a), nu = -d(eps_l)/d(eps_a).
+// (default 20 % to 50 %): E = d(sigma)/d(eps_a), nu = d(eps_l)/d(eps_a) (eps_l expansion-positive, eps_a compression-positive).
 #pragma once
 #include <vector>
 

@@ -16,8 +16,7 @@ uint32_t wall_named(const World& w, const char* name) {
   throw std::runtime_error(std::string("uniaxial test needs a platen named '") + name + "'");
 }
 
-// Lateral strain: mean of u_r / r0 over balls in the middle third of the height whose initial
-// radial distance from the specimen axis is in the outer quarter (bpm-physics.md 4.3 (a)).
+// Lateral strain band (see the header).
 struct LateralBand {
   std::vector<uint32_t> balls;
   std::vector<double> r0;
@@ -69,6 +68,11 @@ UniaxialResult run_uniaxial(World& world, const UniaxialSettings& s, const Progr
       yl = std::min(yl, x.y - r); yh = std::max(yh, x.y + r);
     }
     out.area = (xh - xl) * (yh - yl);
+  }
+  if (s.density_scaling != 1.0) {  // bpm-physics.md 5.3
+    for (auto& m : world.particles.mass) m *= s.density_scaling;
+    for (auto& i : world.particles.inertia) i *= s.density_scaling;
+    world.clock.dt = estimate_timestep(world);
   }
   W.velocity[top] = -s.platen_speed * W.normal[bottom];
   W.velocity[bottom] = s.platen_speed * W.normal[bottom];
@@ -126,6 +130,22 @@ UniaxialResult run_uniaxial(World& world, const UniaxialSettings& s, const Progr
     if (done >= s.max_steps) { out.stop_reason = "step limit"; break; }
   }
   return out;
+}
+
+double slab_axial_stress(const World& world, double z1, double z2, double area) {
+  const auto& P = world.particles;
+  const auto& S = world.store;
+  auto inside = [&](uint32_t a, uint32_t b) {  // signed z-length of the branch inside the slab
+    const double za = P.position[a].z, zb = P.position[b].z;
+    const double lo = std::max(std::min(za, zb), z1), hi = std::min(std::max(za, zb), z2);
+    return hi > lo ? (zb >= za ? hi - lo : lo - hi) : 0.0;
+  };
+  double sum = 0.0;
+  const auto& C = world.contacts;
+  for (size_t c = 0; c < C.size(); ++c) sum += S.force[S.contact_begin + c].z * inside(C.i[c], C.j[c]);
+  const auto& B = world.bonds;
+  for (size_t b = 0; b < B.size(); ++b) sum += S.force[S.bond_begin + b].z * inside(B.i[b], B.j[b]);
+  return sum / (area * (z2 - z1));
 }
 
 }  // namespace gf

@@ -1,0 +1,223 @@
+// grainfrac_throughput.cpp: whole-run throughput of a bonded specimen under platen loading
+// (UCS protocol, paper's platen speed). For each specimen and thread count it prints
+// particle-steps/s, interaction updates/s (candidate contacts + intact bonds + wall contacts),
+// ms/step and the time per system, and the memory per ball (exact bytes of the world's
+// component columns, and the process's peak resident set VmHWM above its start).
+// Each case runs in its own child process so that VmHWM is that case's own peak.
+//
+// usage: grainfrac_throughput [--case NAME] [--threads T] [--steps S]
+//   cases: yade (the Yade peer specimen, file order), yade-sorted (same, Morton-sorted rows),
+//          fcc11k, fcc11k-random, fcc100k, fcc100k-random (jittered FCC, sorted / random rows)
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <time.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <exception>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <tbb/global_control.h>
+
+#include "bench/bench_specimens.hpp"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// CPU seconds used by the whole process so far (all threads): robust to other tenants' load.
+double cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// kB value of a /proc/self/status field ("VmHWM", "VmRSS").
+long status_kb(const char* field) {
+  std::ifstream in("/proc/self/status");
+  std::string line;
+  const size_t n = std::strlen(field);
+  while (std::getline(in, line))
+    if (line.compare(0, n, field) == 0 && line[n] == ':') return std::stol(line.substr(n + 1));
+  return -1;
+}
+
+template <class T>
+size_t bytes(const std::vector<T>& v) { return v.capacity() * sizeof(T); }
+
+// Bytes held by every per-ball, per-contact, per-bond and force-store column of the world.
+size_t world_bytes(const gf::World& w) {
+  const auto& P = w.particles;
+  size_t s = bytes(P.id) + bytes(P.position) + bytes(P.velocity) + bytes(P.spin) + bytes(P.force) +
+             bytes(P.torque) + bytes(P.applied_force) + bytes(P.radius) + bytes(P.mass) +
+             bytes(P.inertia) + bytes(P.group) + bytes(P.flags);
+  const auto& C = w.contacts;
+  s += bytes(C.i) + bytes(C.j) + bytes(C.law) + bytes(C.kn) + bytes(C.ks) + bytes(C.friction) +
+       bytes(C.ref_gap) + bytes(C.shear_force) + bytes(C.normal) + bytes(C.joint) +
+       bytes(C.normal_force);
+  const auto& W = w.wall_contacts;
+  s += bytes(W.ball) + bytes(W.wall) + bytes(W.kn) + bytes(W.ks) + bytes(W.friction) +
+       bytes(W.ref_gap) + bytes(W.shear_force) + bytes(W.normal) + bytes(W.normal_force);
+  const auto& B = w.bonds;
+  s += bytes(B.i) + bytes(B.j) + bytes(B.state) + bytes(B.radius) + bytes(B.area) +
+       bytes(B.inertia) + bytes(B.polar) + bytes(B.kn) + bytes(B.ks) + bytes(B.tensile_strength) +
+       bytes(B.cohesion) + bytes(B.friction_angle) + bytes(B.moment_factor) +
+       bytes(B.normal_force) + bytes(B.shear_force) + bytes(B.twist_moment) +
+       bytes(B.bend_moment) + bytes(B.normal) + bytes(B.broke_step);
+  const auto& S = w.store;
+  s += bytes(S.force) + bytes(S.torque1) + bytes(S.torque2) + bytes(S.offset) + bytes(S.entry);
+  s += bytes(w.neighbours.position_at_build);
+  return s;
+}
+
+// FNV-1a hash of every ball's position and spin bits: equal hashes = bitwise equal trajectories.
+uint64_t state_hash(const gf::World& w) {
+  uint64_t h = 1469598103934665603ull;
+  auto mix = [&](double v) {
+    uint64_t b;
+    std::memcpy(&b, &v, sizeof b);
+    for (int k = 0; k < 8; ++k) h = (h ^ ((b >> (8 * k)) & 0xff)) * 1099511628211ull;
+  };
+  for (size_t p = 0; p < w.particles.size(); ++p) {
+    const auto& x = w.particles.position[p];
+    const auto& o = w.particles.spin[p];
+    mix(x.x); mix(x.y); mix(x.z); mix(o.x); mix(o.y); mix(o.z);
+  }
+  return h;
+}
+
+size_t intact_bonds(const gf::World& w) {
+  size_t n = 0;
+  for (auto s : w.bonds.state) n += s == gf::BondState::Intact;
+  return n;
+}
+
+bool build_case(const std::string& name, gf::World& w) {
+  if (name == "yade") return gf::bench::yade_paper_specimen(w, gf::bench::yade_paper_path(), false);
+  if (name == "yade-sorted") return gf::bench::yade_paper_specimen(w, gf::bench::yade_paper_path(), true);
+  if (name == "fcc11k") { gf::bench::lattice_specimen(w, 14, 14, 14, 1, true); return true; }
+  if (name == "fcc11k-random") { gf::bench::lattice_specimen(w, 14, 14, 14, 1, false); return true; }
+  if (name == "fcc100k") { gf::bench::lattice_specimen(w, 29, 29, 30, 1, true); return true; }
+  if (name == "fcc100k-random") { gf::bench::lattice_specimen(w, 29, 29, 30, 1, false); return true; }
+  return false;
+}
+
+// CPU seconds of the calling thread; at 1 thread it does all the work, so per-system times
+// measured with it do not count the time the thread waited for the CPU.
+double thread_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+// Steps `steps` times through the systems one by one (as step() does after its first step), accumulating each system's thread CPU time.
+void time_systems(gf::World& w, uint64_t steps, double (&t)[7]) {
+  void (*const systems[7])(gf::World&) = {  // the order of step()
+      gf::integrate, [](gf::World& x) { gf::update_neighbours(x); }, gf::compute_contact_forces,
+      [](gf::World& x) { gf::compute_bond_forces(x); }, gf::record_cracks, gf::compute_wall_forces,
+      gf::gather_forces};
+  for (uint64_t k = 0; k < steps; ++k)
+    for (int s = 0; s < 7; ++s) {
+      const double t0 = thread_cpu_seconds();
+      systems[s](w);
+      t[s] += thread_cpu_seconds() - t0;
+    }
+}
+
+int run_case(const std::string& name, int threads, uint64_t steps_arg) {
+  const long rss0 = status_kb("VmRSS");
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+  gf::World w;
+  if (!build_case(name, w)) {
+    std::printf("%-15s  (specimen not available)\n", name.c_str());
+    std::fflush(stdout);
+    return 0;
+  }
+  const size_t n = w.particles.size();
+  const uint64_t steps = steps_arg ? steps_arg : std::max<uint64_t>(100, 20'000'000 / n);
+  for (int k = 0; k < 50; ++k) gf::step(w);  // warm-up (includes the first neighbour build)
+  const uint64_t builds0 = w.neighbours.builds;
+  const auto t0 = Clock::now();
+  const double cpu0 = cpu_seconds();
+  for (uint64_t k = 0; k < steps; ++k) gf::step(w);
+  const double wall = seconds_since(t0);
+  const double cpu = cpu_seconds() - cpu0;
+  const size_t interactions = w.contacts.size() + intact_bonds(w) + w.wall_contacts.size();
+  double t[7] = {0, 0, 0, 0, 0, 0, 0};
+  if (threads == 1) time_systems(w, steps, t);  // per-system CPU time: meaningful at 1 thread
+  else for (uint64_t k = 0; k < steps; ++k) gf::step(w);  // same trajectory length for the hash
+  const long hwm = status_kb("VmHWM");
+  const double per_step = wall / steps;
+  std::printf("%-15s %2d %7zu %7zu %7zu %6.2f %6.2f %8.3f %8.3f %8.2f %8.2f %8.1f %6.1f %6.1f | %5.1f %5.1f %5.1f %5.1f %5.1f %5.1f %5.1f | %3llu %016llx\n",
+              name.c_str(), threads, n, w.contacts.size(), intact_bonds(w),
+              2.0 * w.contacts.size() / n, 2.0 * intact_bonds(w) / n, per_step * 1e3,
+              cpu / steps * 1e3, n / per_step / 1e6, n * steps / cpu / 1e6, interactions / per_step / 1e6,
+              static_cast<double>(world_bytes(w)) / n, 1024.0 * (hwm - rss0) / n,
+              t[0] / steps * 1e6, t[1] / steps * 1e6, t[2] / steps * 1e6, t[3] / steps * 1e6,
+              t[4] / steps * 1e6, t[5] / steps * 1e6, t[6] / steps * 1e6,
+              static_cast<unsigned long long>(w.neighbours.builds - builds0),
+              static_cast<unsigned long long>(state_hash(w)));
+  std::fflush(stdout);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> cases;
+  std::vector<int> threads;
+  uint64_t steps = 0;
+  for (int a = 1; a < argc; ++a) {
+    const std::string arg = argv[a];
+    if (arg == "--case" && a + 1 < argc) cases.push_back(argv[++a]);
+    else if (arg == "--threads" && a + 1 < argc) threads.push_back(std::atoi(argv[++a]));
+    else if (arg == "--steps" && a + 1 < argc) steps = std::strtoull(argv[++a], nullptr, 10);
+    else {
+      std::fprintf(stderr, "grainfrac_throughput: unknown argument '%s'\n"
+                           "usage: grainfrac_throughput [--case NAME]... [--threads T]... [--steps S]\n",
+                   arg.c_str());
+      return 2;
+    }
+  }
+  if (cases.empty()) cases = {"yade", "yade-sorted", "fcc11k", "fcc100k"};
+  if (threads.empty()) threads = {1, 2};
+  std::printf("# ms/step: wall time per step; cpu-ms: process CPU time per step (all threads);\n"
+              "# Mps/cpus: million particle-steps per CPU-second (per-core rate); Mps/s: million particle-steps/s; Mint/s: million interaction\n"
+              "# updates/s (candidate contacts + intact bonds + wall contacts); B/ball: bytes of the world's\n"
+              "# columns per ball; HWM/ball: peak RSS above start per ball; us per system (thread CPU time,\n"
+              "# 1 thread only): integrate, neighbours, contacts, bonds, cracks, walls, gather; rb: rebuilds in the timed window;\n"
+              "# state hash: FNV-1a of all positions and spins at the end (equal = bitwise-equal run)\n");
+  std::printf("%-15s %2s %7s %7s %7s %6s %6s %8s %8s %8s %8s %8s %6s %6s | %5s %5s %5s %5s %5s %5s %5s | %3s %s\n",
+              "case", "th", "balls", "contact", "bonds", "c/ball", "b/ball", "ms/step", "cpu-ms", "Mps/s",
+              "Mps/cpus",
+              "Mint/s", "B/ball", "HWM/b", "integ", "nbr", "cont", "bond", "crack", "wall", "gathr", "rb", "state hash");
+  std::fflush(stdout);
+  for (const auto& c : cases)
+    for (int t : threads) {
+      const pid_t pid = fork();  // one process per case: VmHWM is that case's own peak
+      if (pid == 0) {
+        try {
+          _exit(run_case(c, t, steps));
+        } catch (const std::exception& e) {
+          std::fprintf(stderr, "grainfrac_throughput: %s\n", e.what());
+          _exit(1);
+        }
+      }
+      int status = 0;
+      waitpid(pid, &status, 0);
+      if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+        std::fprintf(stderr, "grainfrac_throughput: case %s failed\n", c.c_str());
+        return 1;
+      }
+    }
+  return 0;
+}

@@ -1,0 +1,301 @@
+// genesis.cpp: the genesis stages of genesis.hpp, in order.
+#include "scenes/genesis.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <random>
+#include <stdexcept>
+#include <vector>
+
+#include "kernels/bonding.hpp"
+#include "kernels/systems.hpp"
+
+namespace gf {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+constexpr int kGrowthIncrements = 20;       // half to full radius in 20 geometric increments
+constexpr uint64_t kStepsPerIncrement = 100;
+constexpr uint64_t kCheckEvery = 50;         // steps between equilibrium checks
+constexpr int kFloaterRounds = 5;
+constexpr double kFloaterGrowth = 1.02;      // per round
+constexpr uint64_t kRelaxSteps = 200;
+
+// Uniform double in [0, 1) from 53 random bits (bitwise the same with any standard library).
+double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
+
+// Random non-overlapping placement in the vessel, with a cell grid for the overlap test.
+struct Placer {
+  Vec3 lo, hi;
+  double cell;
+  int nx, ny, nz;
+  std::vector<std::vector<uint32_t>> cells;
+
+  Placer(const Vec3& l, const Vec3& h, double c) : lo(l), hi(h), cell(c) {
+    nx = std::max(1, static_cast<int>((hi.x - lo.x) / c) + 1);
+    ny = std::max(1, static_cast<int>((hi.y - lo.y) / c) + 1);
+    nz = std::max(1, static_cast<int>((hi.z - lo.z) / c) + 1);
+    cells.resize(static_cast<size_t>(nx) * ny * nz);
+  }
+  int index(double v, double l, int n) const {
+    return std::clamp(static_cast<int>((v - l) / cell), 0, n - 1);
+  }
+  bool free(const World& w, const Vec3& x, double r) const {
+    const int ci = index(x.x, lo.x, nx), cj = index(x.y, lo.y, ny), ck = index(x.z, lo.z, nz);
+    for (int k = std::max(0, ck - 1); k <= std::min(nz - 1, ck + 1); ++k)
+      for (int j = std::max(0, cj - 1); j <= std::min(ny - 1, cj + 1); ++j)
+        for (int i = std::max(0, ci - 1); i <= std::min(nx - 1, ci + 1); ++i)
+          for (uint32_t p : cells[(static_cast<size_t>(k) * ny + j) * nx + i]) {
+            const double s = r + w.particles.radius[p];
+            if (norm2(w.particles.position[p] - x) < s * s) return false;
+          }
+    return true;
+  }
+  void insert(const Vec3& x, uint32_t p) {
+    cells[(static_cast<size_t>(index(x.z, lo.z, nz)) * ny + index(x.y, lo.y, ny)) * nx +
+          index(x.x, lo.x, nx)].push_back(p);
+  }
+};
+
+double mean_ball_volume(const PackingSpec& s) {
+  const double a = s.radius_min, b = s.radius_min * s.radius_ratio;
+  if (s.porosity_definition == "mean_radius") return 4.0 / 3.0 * kPi * std::pow(0.5 * (a + b), 3);
+  if (b - a <= 0.0) return 4.0 / 3.0 * kPi * a * a * a;
+  return 4.0 / 3.0 * kPi * (b * b * b * b - a * a * a * a) / (4.0 * (b - a));  // <R^3>, uniform R
+}
+
+void set_radii(World& w, const std::vector<double>& radius, double scale) {
+  for (size_t p = 0; p < w.particles.size(); ++p) w.particles.radius[p] = scale * radius[p];
+  w.update_mass_from_density();
+  w.contacts = ContactTable{};      // fresh contacts take kn from the new radii (frictionless:
+  w.wall_contacts = WallContactTable{};  // no shear history to lose)
+  w.neighbours.valid = false;
+  w.neighbours.skin = 0.0;          // chosen again from the new radii
+}
+
+void run_steps(World& w, uint64_t n) {
+  for (uint64_t k = 0; k < n; ++k) step(w);
+}
+
+// Settles until the unbalanced-force ratio is below the threshold or the step cap is reached.
+uint64_t settle(World& w, double threshold, uint64_t max_steps, double& ratio,
+                const GenesisProgressFn& progress) {
+  uint64_t done = 0;
+  ratio = 1.0;
+  while (done < max_steps) {
+    run_steps(w, kCheckEvery);
+    done += kCheckEvery;
+    ratio = mean_unbalanced_ratio(w);
+    if (progress) progress("settle", std::min(1.0, std::log(ratio) / std::log(threshold)));
+    if (ratio < threshold) break;
+  }
+  return done;
+}
+
+// Touching contacts per ball (ball-ball and ball-wall with a compressive force).
+std::vector<uint32_t> contact_counts(const World& w) {
+  std::vector<uint32_t> n(w.particles.size(), 0);
+  const auto& C = w.contacts;
+  for (size_t c = 0; c < C.size(); ++c)
+    if (C.normal_force[c] > 0.0) { ++n[C.i[c]]; ++n[C.j[c]]; }
+  const auto& W = w.wall_contacts;
+  for (size_t c = 0; c < W.size(); ++c)
+    if (W.normal_force[c] > 0.0) ++n[W.ball[c]];
+  return n;
+}
+
+// Mean stress from the contacts, p = (1/3V) sum_c F_c . L_c (compression positive), with L the
+// branch vector x2 - x1 (ball-ball) or centre to contact point (ball-wall).
+double mean_contact_stress(const World& w, double volume) {
+  const auto& P = w.particles;
+  double s = 0.0;
+  const auto& C = w.contacts;
+  for (size_t c = 0; c < C.size(); ++c)
+    if (C.normal_force[c] > 0.0)
+      s += C.normal_force[c] * norm(P.position[C.j[c]] - P.position[C.i[c]]);
+  const auto& W = w.wall_contacts;
+  for (size_t c = 0; c < W.size(); ++c) {
+    if (W.normal_force[c] <= 0.0) continue;
+    const double d = dot(P.position[W.ball[c]] - w.walls.point[W.wall[c]], w.walls.normal[W.wall[c]]);
+    s += W.normal_force[c] * d;
+  }
+  return s / (3.0 * volume);
+}
+
+void remove_flagged(World& w, const std::vector<uint8_t>& flag) {
+  w.remove(flag);
+  w.contacts = ContactTable{};
+  w.wall_contacts = WallContactTable{};
+  w.neighbours.valid = false;
+}
+
+void remove_confining_walls(World& w) {
+  WallTable kept;
+  const auto& W = w.walls;
+  for (size_t k = 0; k < W.size(); ++k) {
+    if (W.kind[k] == WallKind::Confining) continue;
+    kept.name.push_back(W.name[k]); kept.kind.push_back(W.kind[k]);
+    kept.point.push_back(W.point[k]); kept.normal.push_back(W.normal[k]);
+    kept.velocity.push_back(W.velocity[k]); kept.force.push_back(W.force[k]);
+    kept.friction.push_back(W.friction[k]);
+  }
+  w.walls = std::move(kept);
+  w.wall_contacts = WallContactTable{};
+  w.neighbours.valid = false;
+}
+
+// PFC stress relief of the ball-platen contacts: g_r = g for overlapping rows (delta = 0).
+void zero_wall_contact_forces(World& w) {
+  const auto& P = w.particles;
+  auto& C = w.wall_contacts;
+  for (size_t c = 0; c < C.size(); ++c) {
+    const uint32_t a = C.ball[c], k = C.wall[c];
+    const double gap = dot(P.position[a] - w.walls.point[k], w.walls.normal[k]) - P.radius[a];
+    C.ref_gap[c] = std::min(gap, 0.0);
+    C.shear_force[c] = Vec3{};
+    C.normal_force[c] = 0.0;
+  }
+}
+
+void place_balls(World& w, const GrainShape& shape, const PackingSpec& s, size_t n,
+                 std::mt19937_64& rng, std::vector<double>& radius) {
+  const double rmin = s.radius_min, rmax = s.radius_min * s.radius_ratio;
+  Placer grid(shape.lo, shape.hi, rmax);  // half radii: 2 * (rmax / 2) = cell
+  const Vec3 lo = shape.lo, hi = shape.hi;
+  radius.resize(n);
+  for (size_t k = 0; k < n; ++k) {
+    const double r = rmin + (rmax - rmin) * uniform01(rng);
+    const double rh = 0.5 * r;
+    bool placed = false;
+    for (int attempt = 0; attempt < 10000 && !placed; ++attempt) {
+      const Vec3 x{lo.x + (hi.x - lo.x) * uniform01(rng), lo.y + (hi.y - lo.y) * uniform01(rng),
+                   lo.z + rh + (hi.z - lo.z - 2.0 * rh) * uniform01(rng)};
+      bool inside = true;
+      for (const Plane& p : shape.side_walls) inside = inside && dot(x - p.point, p.normal) >= rh;
+      if (!inside || !grid.free(w, x, rh)) continue;
+      grid.insert(x, w.add_particle(x, rh));
+      placed = true;
+    }
+    if (!placed)
+      throw std::runtime_error("genesis: no free place for ball " + std::to_string(k) + " of " +
+                               std::to_string(n) + " at half radius (porosity too low?)");
+    radius[k] = r;
+  }
+}
+
+}  // namespace
+
+double mean_unbalanced_ratio(const World& w) {
+  const auto& P = w.particles;
+  double unbalanced = 0.0;
+  for (size_t p = 0; p < P.size(); ++p) unbalanced += norm(P.force[p]);
+  double contact = 0.0;
+  size_t touching = 0;
+  for (double f : w.contacts.normal_force)
+    if (f > 0.0) { contact += f; ++touching; }
+  for (double f : w.wall_contacts.normal_force)
+    if (f > 0.0) { contact += f; ++touching; }
+  if (touching == 0 || P.size() == 0) return 0.0;
+  return (unbalanced / static_cast<double>(P.size())) / (contact / static_cast<double>(touching));
+}
+
+size_t genesis_ball_count(const PackingSpec& s, double volume) {
+  return static_cast<size_t>(std::llround((1.0 - s.porosity) * volume / mean_ball_volume(s)));
+}
+
+GenesisReport run_genesis(World& world, const GrainShape& shape, const PackingSpec& s,
+                          const Materials& materials, const GenesisProgressFn& progress) {
+  GenesisReport rep;
+  world = World{};
+  world.materials = materials;
+  world.materials.contact.friction = 0.0;  // packing is frictionless (P&C step 1)
+  world.materials.wall.friction = 0.0;
+  const double H = shape.height();
+  const double vessel_volume = shape.vessel_area * H;
+  std::mt19937_64 rng(s.seed);
+  std::vector<double> radius;
+  place_balls(world, shape, s, genesis_ball_count(s, vessel_volume), rng, radius);
+  rep.balls_placed = world.particles.size();
+  world.add_wall("bottom", WallKind::Platen, {0, 0, shape.lo.z}, {0, 0, 1}, 0.0);
+  world.add_wall("top", WallKind::Platen, {0, 0, shape.hi.z}, {0, 0, -1}, 0.0);
+  for (size_t k = 0; k < shape.side_walls.size(); ++k)
+    world.add_wall(("side" + std::to_string(k)).c_str(), WallKind::Confining,
+                   shape.side_walls[k].point, shape.side_walls[k].normal, 0.0);
+
+  for (int k = 1; k <= kGrowthIncrements; ++k) {  // radius expansion, 0.5 -> 1
+    set_radii(world, radius, 0.5 * std::pow(2.0, static_cast<double>(k) / kGrowthIncrements));
+    run_steps(world, kStepsPerIncrement);
+    if (progress) progress("expand", static_cast<double>(k) / kGrowthIncrements);
+  }
+  rep.settle_steps = settle(world, s.equilibrium_ratio, s.max_settle_steps, rep.unbalanced_ratio,
+                            progress);
+  rep.settled = rep.unbalanced_ratio < s.equilibrium_ratio;
+  rep.locked_in_stress = mean_contact_stress(world, vessel_volume);
+
+  std::vector<uint8_t> outside(world.particles.size(), 0);  // carve holes and curved faces
+  for (size_t p = 0; p < world.particles.size(); ++p)
+    outside[p] = shape.signed_distance(world.particles.position[p]) > 0.0;
+  rep.balls_carved = static_cast<size_t>(std::count(outside.begin(), outside.end(), 1));
+  if (rep.balls_carved > 0) {
+    remove_flagged(world, outside);
+    run_steps(world, kRelaxSteps);
+  }
+
+  for (int round = 0; round < kFloaterRounds; ++round) {  // P&C step 3
+    const auto n = contact_counts(world);
+    size_t floaters = 0;
+    for (size_t p = 0; p < n.size(); ++p) {
+      if (n[p] >= s.min_contacts) continue;
+      ++floaters;
+      world.particles.radius[p] *= kFloaterGrowth;
+    }
+    if (round == 0) rep.floaters_found = floaters;
+    if (floaters == 0) break;
+    world.update_mass_from_density();
+    world.neighbours.valid = false;
+    run_steps(world, kRelaxSteps);
+  }
+  {
+    const auto n = contact_counts(world);
+    std::vector<uint8_t> floater(n.size(), 0);
+    for (size_t p = 0; p < n.size(); ++p) floater[p] = n[p] < s.min_contacts;
+    rep.floaters_removed = static_cast<size_t>(std::count(floater.begin(), floater.end(), 1));
+    if (rep.floaters_removed > 0) remove_flagged(world, floater);
+  }
+
+  // Bonding with the real materials (P&C step 4, PFC 5 relief 4.2), then remove the vessel.
+  world.materials = materials;
+  remove_confining_walls(world);
+  world.contacts = ContactTable{};
+  const double rmean = 0.5 * s.radius_min * (1.0 + s.radius_ratio);
+  rep.bonds = install_bonds(world, s.bond_gap * rmean);
+  update_neighbours(world);
+  size_t touching = 0;
+  for (size_t c = 0; c < world.contacts.size(); ++c) {
+    const auto& P = world.particles;
+    const uint32_t a = world.contacts.i[c], b = world.contacts.j[c];
+    touching += norm(P.position[b] - P.position[a]) <= P.radius[a] + P.radius[b];
+  }
+  zero_contact_forces(world);
+  zero_wall_contact_forces(world);
+  for (auto& v : world.particles.velocity) v = Vec3{};
+  for (auto& v : world.particles.spin) v = Vec3{};
+  run_steps(world, kRelaxSteps);
+  const auto& W = world.walls;
+  rep.residual_stress = 0.5 * (std::fabs(W.force[0].z) + std::fabs(W.force[1].z)) / shape.cross_section;
+
+  rep.balls = world.particles.size();
+  double vb = 0.0;
+  for (double r : world.particles.radius) vb += 4.0 / 3.0 * kPi * r * r * r;
+  rep.porosity_ball_volume = 1.0 - vb / shape.volume;
+  rep.porosity_mean_radius = 1.0 - rep.balls * 4.0 / 3.0 * kPi * rmean * rmean * rmean / shape.volume;
+  rep.coordination = 2.0 * static_cast<double>(touching) / static_cast<double>(rep.balls);
+  rep.bonds_per_ball = 2.0 * static_cast<double>(rep.bonds) / static_cast<double>(rep.balls);
+  rep.steps = world.clock.step;
+  world.clock = Clock{};  // the test starts at step 0
+  world.clock.dt = estimate_timestep(world);
+  return rep;
+}
+
+}  // namespace gf

@@ -1,0 +1,52 @@
+// genesis.hpp: bonded-particle specimen genesis (bpm-physics.md 4.1/4.2, Potyondy & Cundall 2004
+// with the PFC 5 stress relief): balls with radii uniform in [Rmin, Rmax] placed at random at
+// half size inside the vessel (the shape's lateral walls and the two platens), radii grown to
+// full size, cycled with zero friction to equilibrium (mean unbalanced-force ratio below a
+// threshold), balls outside the solid carved away (holes, curved faces), floaters grown then
+// removed, parallel bonds installed, all contact forces zeroed (locked-in stress relieved),
+// lateral walls removed, platens kept. Same shape, packing and seed: bitwise the same specimen.
+#pragma once
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include "ecs/world.hpp"
+#include "scenes/grain_shape.hpp"
+#include "scenes/scene.hpp"
+
+namespace gf {
+
+struct GenesisReport {
+  size_t balls_placed = 0;      // balls generated in the vessel
+  size_t balls_carved = 0;      // removed because their centre lies outside the solid
+  size_t floaters_found = 0;    // balls with fewer than min_contacts contacts after settling
+  size_t floaters_removed = 0;  // still floating after the growth rounds, deleted
+  size_t balls = 0;             // final count
+  size_t bonds = 0;
+  double porosity_ball_volume = 0.0;  // 1 - sum(4/3 pi R^3) / V_solid (overlaps ignored)
+  double porosity_mean_radius = 0.0;  // 1 - N 4/3 pi Rmean^3 / V_solid (P&C count rule)
+  double coordination = 0.0;    // mean touching contacts per ball at bonding (ball-ball)
+  double bonds_per_ball = 0.0;  // 2 bonds / balls
+  double locked_in_stress = 0.0;  // mean stress of the settled packing before relief, Pa
+  double residual_stress = 0.0;   // mean platen stress after relief and relaxation, Pa
+  double unbalanced_ratio = 0.0;  // at the end of settling
+  uint64_t settle_steps = 0, steps = 0;
+  bool settled = false;         // ratio reached the threshold within max_settle_steps
+};
+
+// Stage name and fraction done of that stage.
+using GenesisProgressFn = std::function<void(const char*, double)>;
+
+// Replaces `world` by a new specimen with the given materials. Platens: "bottom" at z = lo.z
+// (normal +z), "top" at z = hi.z (normal -z).
+GenesisReport run_genesis(World& world, const GrainShape& shape, const PackingSpec& packing,
+                          const Materials& materials, const GenesisProgressFn& progress = {});
+
+// Mean unbalanced-force ratio (PFC ratio-average): mean |resultant force| over the balls divided
+// by the mean normal force of the touching ball-ball and ball-wall contacts (0 if none touch).
+double mean_unbalanced_ratio(const World& world);
+
+// Number of balls the packing rule gives for a solid volume (PackingSpec::porosity_definition).
+size_t genesis_ball_count(const PackingSpec& packing, double volume);
+
+}  // namespace gf

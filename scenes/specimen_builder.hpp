@@ -1,0 +1,29 @@
+// specimen_builder.hpp: SceneDescription -> World: the grain's geometry, genesis (or the box
+// lattice), then the scene's joint planes. The result carries what the lab test needs (the
+// cross-section area of the solid) and the genesis figures for the summary.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "ecs/world.hpp"
+#include "kernels/joint_activation.hpp"
+#include "scenes/genesis.hpp"
+#include "scenes/scene.hpp"
+
+namespace gf {
+
+struct Specimen {
+  std::string kind;             // grain shape
+  double area = 0.0;            // cross-section of the solid normal to the axis, m^2
+  double volume = 0.0;          // solid volume, m^3
+  double analytic_young = 0.0;  // closed-form modulus (lattice only), Pa
+  GenesisReport genesis;        // genesis figures (counts only for a lattice)
+  std::vector<JointActivation> joints;
+};
+
+// Replaces `world` by the scene's specimen between the platens "bottom" and "top".
+// Throws std::invalid_argument for a scene it cannot build (e.g. a plane crossing no bond).
+Specimen build_specimen(World& world, const SceneDescription& scene,
+                        const GenesisProgressFn& progress = {});
+
+}  // namespace gf

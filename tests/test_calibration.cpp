@@ -1,0 +1,275 @@
+// test_calibration.cpp: the calibration machinery against a synthetic model with a known answer
+// (recovers the parameters that produced the targets; unreachable and impossible targets are
+// reported as such, with few runs).
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "tools/lib/calibration.hpp"
+
+namespace {
+
+using namespace gf;
+
+// A smooth stand-in for the simulator with the same qualitative laws as a bonded packing:
+// E proportional to the modulus and falling with the stiffness ratio, nu rising with the
+// stiffness ratio towards a ceiling of ~0.26, the peak proportional to the bond strength with
+// weak couplings to the ratio and the modulus. `noise` adds a seed-dependent relative offset.
+MacroProperties synthetic(const MicroParameters& p, uint64_t seed, double noise = 0.0) {
+  const double k = p.contact_stiffness_ratio;
+  const double jitter = noise * (static_cast<double>(seed % 7) - 3.0) / 3.0;
+  MacroProperties m;
+  m.young = 1.38 * p.contact_modulus * (1.0 + 0.5 / k) / (1.0 + 0.5 / 1.175) * (1.0 + jitter);
+  m.poisson = 0.02 + 0.28 * (k - 1.0) / (k + 1.5) + 0.01 * std::log(p.tensile_strength / 11.2e6);
+  m.peak = 1.35 * p.tensile_strength * (1.0 + 0.05 * std::log(k)) *
+           std::pow(p.contact_modulus / 424e6, 0.03) * (1.0 - jitter);
+  return m;
+}
+
+MicroParameters paper_table3() {
+  Materials m;  // defaults = paper Tab. 3
+  return micro_parameters_of(m);
+}
+
+MicroParameters with(MicroParameters p, double modulus, double ratio, double strength) {
+  p.contact_modulus = p.bond_modulus = p.platen_modulus = modulus;
+  p.contact_stiffness_ratio = p.bond_stiffness_ratio = ratio;
+  p.tensile_strength = p.cohesion = strength;
+  return p;
+}
+
+CalibrationTargets targets_of(const MacroProperties& m, bool with_poisson = true) {
+  CalibrationTargets t;
+  t.young = m.young;
+  t.peak = m.peak;
+  if (with_poisson) t.poisson = m.poisson;
+  return t;
+}
+
+}  // namespace
+
+TEST_CASE("calibration recovers the parameters that produced the targets", "[unit][calibration]") {
+  const MacroModel model = [](const MicroParameters& p, uint64_t seed) { return synthetic(p, seed); };
+  const MicroParameters truth = with(paper_table3(), 600e6, 2.0, 14e6);
+  CalibrationSettings s;
+  s.young_tolerance = s.peak_tolerance = 1e-4;
+  s.poisson_tolerance = 1e-4;
+  const CalibrationResult r = calibrate(model, paper_table3(), targets_of(synthetic(truth, 1)), s);
+  INFO(r.explanation);
+  REQUIRE(r.status == CalibrationStatus::Converged);
+  // residuals within 1e-4 and a well-conditioned model (sensitivities of order 1) put each
+  // parameter within ~1e-3 relative; 1 % leaves room for the weak cross couplings
+  CHECK(r.params.contact_modulus == Approx(600e6).epsilon(0.01));
+  CHECK(r.params.contact_stiffness_ratio == Approx(2.0).epsilon(0.01));
+  CHECK(r.params.tensile_strength == Approx(14e6).epsilon(0.01));
+  CHECK(r.params.bond_modulus == r.params.contact_modulus);  // tied as in the start point
+  CHECK(r.params.cohesion == r.params.tensile_strength);
+  CHECK(r.params.friction == paper_table3().friction);  // not searched
+  CHECK(r.iterations.size() <= 10);
+  CHECK(r.best.worst <= 1.0);
+}
+
+TEST_CASE("calibration without a nu target keeps the stiffness ratio", "[unit][calibration]") {
+  const MacroModel model = [](const MicroParameters& p, uint64_t seed) { return synthetic(p, seed); };
+  const MicroParameters truth = with(paper_table3(), 300e6, 1.175, 20e6);
+  const CalibrationResult r = calibrate(model, paper_table3(), targets_of(synthetic(truth, 1), false), {});
+  REQUIRE(r.status == CalibrationStatus::Converged);
+  CHECK(r.params.contact_stiffness_ratio == paper_table3().contact_stiffness_ratio);
+  CHECK(r.simulated.young == Approx(synthetic(truth, 1).young).epsilon(0.005));
+  CHECK(r.simulated.peak == Approx(synthetic(truth, 1).peak).epsilon(0.005));
+}
+
+TEST_CASE("an unreachable Poisson's ratio is reported with the reachable range", "[unit][calibration]") {
+  int runs = 0;
+  const MacroModel model = [&](const MicroParameters& p, uint64_t seed) { ++runs; return synthetic(p, seed); };
+  CalibrationTargets t;
+  t.young = 585.09e6;
+  t.poisson = 0.45;
+  t.peak = 15.10e6;
+  CalibrationSettings s;
+  s.max_evaluations = 30;
+  const CalibrationResult r = calibrate(model, paper_table3(), t, s);
+  INFO(r.explanation);
+  CHECK(r.status == CalibrationStatus::Unreachable);
+  CHECK(r.explanation.find("outside the range") != std::string::npos);
+  // the range reported is the model's own nu at the two stiffness-ratio bounds
+  REQUIRE(r.poisson_at_max_ratio);
+  REQUIRE(r.poisson_at_min_ratio);
+  const MicroParameters at_max = with(paper_table3(), r.best.params.contact_modulus, 10.0, r.best.params.tensile_strength);
+  CHECK(*r.poisson_at_max_ratio == Approx(synthetic(at_max, 1).poisson).margin(0.01));
+  CHECK(*r.poisson_at_min_ratio < 0.0);
+  CHECK(runs < 15);  // stops at the bound, not at the run limit
+}
+
+TEST_CASE("physically impossible targets are refused without running the model", "[unit][calibration]") {
+  int runs = 0;
+  const MacroModel model = [&](const MicroParameters& p, uint64_t seed) { ++runs; return synthetic(p, seed); };
+  CalibrationTargets t;
+  t.young = -585e6;
+  t.peak = 15e6;
+  CalibrationResult r = calibrate(model, paper_table3(), t, {});
+  CHECK(r.status == CalibrationStatus::Unreachable);
+  CHECK(r.explanation.find("Young's modulus must be positive") != std::string::npos);
+  t.young = 585e6;
+  t.poisson = 0.5;
+  r = calibrate(model, paper_table3(), t, {});
+  CHECK(r.status == CalibrationStatus::Unreachable);
+  CHECK(r.explanation.find("(-1, 0.5)") != std::string::npos);
+  CHECK(runs == 0);
+}
+
+TEST_CASE("a second stage reuses the first stage's Jacobian", "[unit][calibration]") {
+  const MacroModel small = [](const MicroParameters& p, uint64_t seed) { return synthetic(p, seed); };
+  // the "full specimen" is 4 % stiffer and 3 % weaker at the same micro-parameters
+  const MacroModel full = [](const MicroParameters& p, uint64_t seed) {
+    MacroProperties m = synthetic(p, seed);
+    m.young *= 1.04;
+    m.peak *= 0.97;
+    return m;
+  };
+  const CalibrationTargets t = targets_of(synthetic(with(paper_table3(), 500e6, 1.6, 12e6), 1));
+  const CalibrationResult first = calibrate(small, paper_table3(), t, {});
+  REQUIRE(first.status == CalibrationStatus::Converged);
+  CalibrationSettings s2;
+  s2.jacobian = first.jacobian;
+  s2.first_evaluation = static_cast<int>(first.iterations.size()) + 1;
+  s2.stage = "full specimen";
+  const CalibrationResult second = calibrate(full, first.params, t, s2);
+  REQUIRE(second.status == CalibrationStatus::Converged);
+  CHECK(second.iterations.size() <= 4);  // start + a couple of secant steps
+  CHECK(second.iterations.front().evaluation == s2.first_evaluation);
+  CHECK(second.iterations.front().stage == "full specimen");
+}
+
+TEST_CASE("seed spread: mean and sample standard deviation", "[unit][calibration]") {
+  const MacroModel model = [](const MicroParameters& p, uint64_t seed) { return synthetic(p, seed, 0.03); };
+  const SeedSpread s = seed_spread(model, paper_table3(), {2, 3, 4});  // jitter -1/3, 0, +1/3 of 3 %
+  const double e0 = synthetic(paper_table3(), 3).young;
+  CHECK(s.runs.size() == 3);
+  CHECK(s.mean.young == Approx(e0).epsilon(1e-12));
+  CHECK(s.sd.young == Approx(0.01 * e0).epsilon(1e-9));
+}
+
+// ---- the simulator as the model (small specimen) ----
+
+#include "scenes/scene_file.hpp"
+#include "tools/lib/calibration_model.hpp"
+
+namespace {
+
+// The paper grain at 0.3 x its size (about 300 balls), with mass scaling 1e3 and a faster
+// platen: 2 s a run. Quasi-static enough for a self-consistent test (the same scene produces
+// the targets and is calibrated), not for comparison with the paper.
+SceneDescription tiny_paper_scene() {
+  SceneDescription s = scaled_specimen(paper_intact_scene(), 0.3);
+  s.loading.density_scaling = 1e3;
+  s.loading.platen_speed = 0.02;
+  s.loading.max_strain = 0.1;
+  s.output.history_every = 10;
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("simulator: E doubles when both moduli double", "[calibration][simulator]") {
+  const MacroModel model = packed_simulator_model(tiny_paper_scene());
+  const MicroParameters p = paper_table3();
+  MicroParameters doubled = p;
+  doubled.contact_modulus *= 2.0;
+  doubled.bond_modulus *= 2.0;
+  doubled.platen_modulus *= 2.0;  // the platen contacts are in series with the specimen
+  const MacroProperties a = model(p, 1), b = model(doubled, 1);
+  // Quasi-static: stresses at a given strain scale exactly with the stiffnesses; what is left
+  // is the dynamic part (dt and the wave transit change with sqrt(k)), a fraction of a percent
+  // at this loading rate, and the bond breaks inside the 20-50 % window (strength not doubled).
+  CHECK(b.young / a.young == Approx(2.0).epsilon(0.02));
+  CHECK(b.poisson == Approx(a.poisson).margin(0.01));  // nu depends on the stiffness ratio only
+}
+
+TEST_CASE("simulator: calibration recovers the micro-parameters that produced the targets",
+          "[calibration][simulator]") {
+  const MacroModel model = packed_simulator_model(tiny_paper_scene());
+  const MicroParameters truth = with(paper_table3(), 530e6, 1.6, 9.0e6);
+  const CalibrationTargets t = targets_of(model(truth, 1));
+  CalibrationSettings s;
+  s.max_evaluations = 14;
+  const CalibrationResult r = calibrate(model, paper_table3(), t, s);
+  INFO(r.explanation);
+  REQUIRE(r.status == CalibrationStatus::Converged);
+  // Default tolerances: 0.5 % on E and peak, 0.005 on nu. d nu / d ln kappa is about 0.1
+  // here (runs 1-2 of the search), so nu pins kappa to ~5 %; E then pins the modulus and the
+  // peak the strength to ~1-2 % (the kappa error enters each with a weight below 0.3). Seen
+  // (2026-12-13): 0.2 %, 0.1 %, 0.6 % after 6 runs.
+  CHECK(r.params.contact_modulus == Approx(530e6).epsilon(0.03));
+  CHECK(r.params.contact_stiffness_ratio == Approx(1.6).epsilon(0.06));
+  CHECK(r.params.tensile_strength == Approx(9.0e6).epsilon(0.03));
+  CHECK(r.iterations.size() <= 10);
+}
+
+// ---- targets files and the command line ----
+
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "tools/lib/calibration_targets.hpp"
+#include "tools/lib/measured_data.hpp"
+
+TEST_CASE("calibration targets: TOML, JSON and a measured data set give the same targets",
+          "[unit][calibration]") {
+  const std::filesystem::path dir = GRAINFRAC_SOURCE_DIR "/calibration";
+  for (const auto& file : {dir / "paper_tab2.toml", dir / "paper_tab2.json", dir / "paper-tab2-dataset",
+                           dir / "paper-tab2-dataset" / "dataset.toml"}) {
+    INFO(file);
+    const CalibrationTargets t = read_calibration_targets(file);
+    CHECK(t.young == Approx(585.09e6));
+    REQUIRE(t.poisson);
+    CHECK(*t.poisson == Approx(0.181));
+    CHECK(t.peak == Approx(15.10e6));
+  }
+}
+
+TEST_CASE("calibration targets: bad files are rejected with file and key", "[unit][calibration]") {
+  const auto dir = std::filesystem::temp_directory_path() / "grainfrac_test_targets";
+  std::filesystem::create_directories(dir);
+  const auto rejected = [&](const char* name, const char* text, const char* fragment) {
+    std::ofstream(dir / name) << text;
+    try {
+      read_calibration_targets(dir / name);
+      FAIL("accepted " << name);
+    } catch (const DataError& e) {
+      INFO(e.what());
+      CHECK(std::string(e.what()).find(fragment) != std::string::npos);
+      CHECK(std::string(e.what()).find(name) != std::string::npos);
+    }
+  };
+  rejected("a.toml", "[targets]\nmodulus_mpa = 585\npeak = 15\n", "unknown key 'peak'");
+  rejected("b.toml", "[targets]\nmodulus_mpa = 585\n", "missing required key 'peak_mpa'");
+  rejected("c.toml", "[targets]\nmodulus_mpa = \"585\"\npeak_mpa = 15\n", "expected a number");
+  rejected("d.json", "{\"modulus_mpa\": 585, \"peak_mpa\": }", "JSON syntax");
+  rejected("e.json", "{\"modulus_mpa\": 585, \"peak_mpa\": 15, \"nu\": 0.2}", "unknown key 'nu'");
+  rejected("f.txt", "modulus 585", "expected a .toml or .json");
+  std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("grainfrac calibrate: bad and impossible targets exit with code 2", "[unit][calibration][cli]") {
+  const auto dir = std::filesystem::temp_directory_path() / "grainfrac_test_calibrate_cli";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "negative.toml") << "[targets]\nmodulus_mpa = -585\npoisson = 0.18\npeak_mpa = 15\n";
+  std::ofstream(dir / "typo.toml") << "[targets]\nmodulus_mpa = 585\npeak_mp = 15\n";
+  const auto run = [&](const std::string& args) {
+    const std::string cmd = std::string(GRAINFRAC_BINARY) + " calibrate " + args + " -o " +
+                            (dir / "out").string() + " > " + (dir / "log.txt").string() + " 2>&1";
+    const int status = std::system(cmd.c_str());
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  };
+  CHECK(run((dir / "negative.toml").string()) == 2);  // explained without a single model run
+  std::ifstream log(dir / "log.txt");
+  const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
+  CHECK(text.find("Young's modulus must be positive") != std::string::npos);
+  CHECK(run((dir / "typo.toml").string()) == 2);
+  CHECK(run((dir / "missing.toml").string()) == 2);
+  std::filesystem::remove_all(dir);
+}

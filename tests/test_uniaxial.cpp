@@ -1,0 +1,155 @@
+// test_uniaxial.cpp: the compression test on small bonded specimens from genesis: the platen
+// stress against the stress carried inside the specimen (an independent measure), the elastic
+// slope from both, no tension without bonds, and density scaling leaving E and the peak alone.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "kernels/systems.hpp"
+#include "scenes/genesis.hpp"
+#include "scenes/scene_file.hpp"
+#include "tools/lib/elastic_fit.hpp"
+#include "tools/lib/run_case.hpp"
+#include "tools/lib/uniaxial_test.hpp"
+
+namespace {
+
+// A bonded cube from genesis (Rmin 0.2 mm): about 600 balls at edge 4 mm.
+gf::World bonded_cube(uint64_t seed, double edge = 4e-3) {
+  gf::GrainSpec g;
+  g.shape = "box";
+  g.box_size = {edge, edge, edge};
+  gf::PackingSpec p;
+  p.seed = seed;
+  gf::World w;
+  gf::run_genesis(w, gf::make_grain_shape(g), p, gf::Materials{});
+  return w;
+}
+
+double least_squares_slope(const std::vector<double>& x, const std::vector<double>& y) {
+  double mx = 0, my = 0;
+  for (size_t k = 0; k < x.size(); ++k) { mx += x[k]; my += y[k]; }
+  mx /= x.size();
+  my /= y.size();
+  double sxy = 0, sxx = 0;
+  for (size_t k = 0; k < x.size(); ++k) { sxy += (x[k] - mx) * (y[k] - my); sxx += (x[k] - mx) * (x[k] - mx); }
+  return sxy / sxx;
+}
+
+}  // namespace
+
+TEST_CASE("platen stress equals the stress carried inside a bonded cube; same elastic slope",
+          "[uniaxial][analytic]") {
+  gf::World w = bonded_cube(3);
+  const double area = 16e-6;
+  gf::UniaxialSettings s;
+  s.area = area;
+  s.max_strain = 2e-3;  // elastic range: about 20 % of the peak strain
+  s.post_peak_fraction = 0.0;
+  s.sample_every = 50;
+  std::vector<double> strain, platen, inside;
+  gf::run_uniaxial(w, s, [&](double, const gf::HistoryRow& row) {
+    strain.push_back(row.axial_strain);
+    platen.push_back(row.axial_stress);
+    inside.push_back(gf::slab_axial_stress(w, 4e-3 / 3.0, 8e-3 / 3.0, area));  // middle third
+  });
+  REQUIRE(strain.size() > 20);
+  // In static equilibrium the force across any section equals the platen force (no lateral
+  // load, no body force), so the two stresses differ only by inertia: at 1/s strain rate and
+  // ~100 wave transits per test, well under 2 % once loaded. Early rows (seating) are skipped.
+  const size_t from = strain.size() / 2;
+  for (size_t k = from; k < strain.size(); ++k) {
+    INFO("row " << k << " strain " << strain[k]);
+    CHECK(inside[k] == Approx(platen[k]).epsilon(0.02));
+  }
+  const std::vector<double> e(strain.begin() + from, strain.end());
+  const double e_platen = least_squares_slope(e, {platen.begin() + from, platen.end()});
+  const double e_inside = least_squares_slope(e, {inside.begin() + from, inside.end()});
+  CHECK(e_platen > 1e8);  // a bonded material of E* = 424 MPa: hundreds of MPa
+  CHECK(e_inside == Approx(e_platen).epsilon(0.02));
+}
+
+TEST_CASE("a specimen with no bonds carries no tension; the bonded one does", "[uniaxial]") {
+  for (const bool bonded : {true, false}) {
+    gf::World w = bonded_cube(5);
+    if (!bonded) {
+      for (auto& st : w.bonds.state) st = gf::BondState::None;
+      for (auto& f : w.bonds.normal_force) f = 0.0;
+    }
+    const double zmax = 4e-3, v = 5.7e-3;
+    for (size_t p = 0; p < w.particles.size(); ++p) {  // grip the end layers and pull them apart
+      const double z = w.particles.position[p].z, r = w.particles.radius[p];
+      if (z - r < 0.3e-3 || z + r > zmax - 0.3e-3) {
+        w.particles.flags[p] |= gf::kParticleFixed;
+        w.particles.velocity[p] = {0.0, 0.0, z < 0.5 * zmax ? -v : v};
+      }
+    }
+    for (int k = 0; k < 3000; ++k) gf::step(w);  // 2 x 3000 x dt x v: about 0.05 % strain
+    const double s = gf::slab_axial_stress(w, zmax / 3.0, 2.0 * zmax / 3.0, 16e-6);
+    INFO((bonded ? "bonded" : "unbonded") << " mid stress " << s);
+    if (bonded) {
+      CHECK(s < -1e5);  // tension (compression positive): E ~ 5e8 Pa x strain ~ 5e-4
+    } else {
+      CHECK(s >= -1.0);  // contacts alone cannot pull: zero (opened) or compressive
+    }
+  }
+}
+
+TEST_CASE("density scaling changes E and peak strength by less than 2 %", "[uniaxial][slow]") {
+  gf::ElasticFit fit[2];
+  double peak[2];
+  const double factor[2] = {1.0, 100.0};
+  for (int k = 0; k < 2; ++k) {
+    gf::World w = bonded_cube(11, 3e-3);  // about 250 balls: the unscaled run is ~80k steps
+    gf::UniaxialSettings s;
+    s.area = 9e-6;
+    s.density_scaling = factor[k];
+    s.sample_every = factor[k] > 1.0 ? 10 : 100;  // the same strain resolution (dt x 10)
+    const gf::UniaxialResult r = gf::run_uniaxial(w, s);
+    fit[k] = gf::fit_elastic(r.history);
+    peak[k] = r.peak_stress;
+  }
+  INFO("E " << fit[0].young << " vs " << fit[1].young << ", peak " << peak[0] << " vs " << peak[1]);
+  CHECK(fit[1].young == Approx(fit[0].young).epsilon(0.02));
+  CHECK(peak[1] == Approx(peak[0]).epsilon(0.02));
+}
+
+TEST_CASE("run_case on the lattice scene writes the run folder; E matches the closed form",
+          "[uniaxial][run_case]") {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "grainfrac_run_case";
+  std::filesystem::remove_all(dir);
+  const gf::SceneDescription scene = gf::parse_scene_text(R"(name = "lattice"
+[grain]
+shape = "lattice"
+lattice_nx = 4
+lattice_ny = 4
+lattice_nz = 6
+[packing]
+radius_min_mm = 0.25
+[loading]
+max_strain = 0.002
+[output]
+folder = ")" + dir.string() + R"("
+history_every_steps = 20
+vtk = false
+plots = false
+)", "lattice.toml");
+  gf::RunCaseOptions o;
+  o.progress = false;
+  const gf::CaseResult r = gf::run_case(scene, o);
+  for (const char* f : {"summary.json", "history.csv", "cracks.csv", "scene.toml"})
+    CHECK(std::filesystem::exists(dir / f));
+  std::ifstream in(dir / "summary.json");
+  const nlohmann::json j = nlohmann::json::parse(in);
+  CHECK(j["results"]["young_modulus_Pa"].get<double>() == r.young);
+  // Columns of bonded contacts in series with two platen contacts (box_specimen.hpp): the fit
+  // over 20-50 % of the (elastic) maximum sees the same linear spring chain; 1 % covers inertia.
+  CHECK(r.young == Approx(j["specimen"]["analytic_young_modulus_Pa"].get<double>()).epsilon(0.01));
+  CHECK(r.balls == 96);
+  const gf::SceneDescription back = gf::load_scene_file(dir / "scene.toml");
+  CHECK(gf::write_scene(back) == gf::write_scene(scene));
+}

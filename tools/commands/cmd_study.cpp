@@ -1,0 +1,91 @@
+// cmd_study.cpp: `grainfrac study STUDY_FILE`: runs a parameter study (tools/lib/study.hpp),
+// skipping finished cases, then writes its tables and figures. Exit 2 for a bad study or scene
+// file, 1 if a case failed.
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "scenes/scene_file.hpp"
+#include "tools/commands/commands.hpp"
+#include "tools/lib/run_case.hpp"
+#include "tools/lib/study.hpp"
+
+namespace gf::cli {
+namespace {
+
+struct StudyOptions {
+  std::string file, out, shard;
+  unsigned jobs = 0;
+  bool collect_only = false, list = false;
+};
+
+StudyShard parse_shard(const std::string& text) {
+  StudyShard s;
+  unsigned long i = 0, n = 0;
+  char slash = 0;
+  if (std::sscanf(text.c_str(), "%lu%c%lu", &i, &slash, &n) != 3 || slash != '/' || n == 0 || i >= n)
+    throw StudyError("--shard: expected I/N with 0 <= I < N, got '" + text + "'");
+  s.index = i;
+  s.count = n;
+  return s;
+}
+
+int run_study(const StudyOptions& o) {
+  StudySpec spec;
+  std::vector<StudyCase> cases;
+  StudyShard shard;
+  try {
+    spec = load_study_file(o.file);
+    if (!o.out.empty()) spec.out = o.out;
+    if (o.jobs > 0) spec.jobs = o.jobs;
+    if (!o.shard.empty()) shard = parse_shard(o.shard);
+    cases = enumerate_cases(spec);
+  } catch (const StudyError& e) {
+    std::cerr << "grainfrac study: " << e.what() << '\n';
+    return kExitBadInput;
+  } catch (const SceneError& e) {
+    std::cerr << "grainfrac study: " << e.what() << '\n';
+    return kExitBadInput;
+  }
+  if (o.list) {
+    for (const StudyCase& c : cases)
+      std::printf("%4zu %s %s\n", c.index, case_done(c.folder) ? "done   " : "pending", c.folder.string().c_str());
+    return 0;
+  }
+  StudyRunReport report;
+  if (!o.collect_only) {
+    const auto run_one = [](const StudyCase& c) {
+      RunCaseOptions ro;
+      ro.folder = c.folder;
+      ro.progress = false;  // cases run concurrently: one line per finished case instead
+      run_case(c.scene, ro);
+    };
+    report = run_study_cases(
+        cases, run_one, spec.jobs, shard, [](size_t done, size_t total, const StudyCase& c) {
+          std::fprintf(stderr, "study: %zu/%zu %s\n", done, total, c.folder.string().c_str());
+        });
+  }
+  const StudyOutputs out = write_study_outputs(spec, cases);
+  std::printf("grainfrac study %s: %zu cases in this shard, %zu skipped (done before), %zu ran, %zu failed; "
+              "%zu of %zu cases complete -> %s\n",
+              spec.name.c_str(), report.total, report.skipped, report.ran, report.failures.size(),
+              out.cases_done, cases.size(), spec.out.string().c_str());
+  for (const std::string& f : report.failures) std::fprintf(stderr, "study: case failed: %s\n", f.c_str());
+  return report.failures.empty() ? 0 : 1;
+}
+
+}  // namespace
+
+Runner add_study_command(CLI::App& app) {
+  auto o = std::make_shared<StudyOptions>();
+  auto* cmd = app.add_subcommand("study", "run a parameter study (sweep x seeds), resumable, with tables and figures");
+  cmd->add_option("study_file", o->file, "study file (TOML)")->required();
+  cmd->add_option("-o,--out", o->out, "output folder (default: the study file's study.out)");
+  cmd->add_option("-j,--jobs", o->jobs, "cases run at the same time (0: the study file's, or all cores)");
+  cmd->add_option("--shard", o->shard, "run only cases with index % N == I (I/N), e.g. one MPI rank");
+  cmd->add_flag("--collect-only", o->collect_only, "run nothing; gather finished cases into the tables and figures");
+  cmd->add_flag("--list", o->list, "list the cases and whether each is done");
+  return [cmd, o]() { return *cmd ? run_study(*o) : -1; };
+}
+
+}  // namespace gf::cli

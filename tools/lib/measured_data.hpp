@@ -1,0 +1,64 @@
+// measured_data.hpp: reader for measured data sets (/work/shared/specs/measured-data.md): a
+// folder with dataset.toml ([dataset], [[test]] with [test.specimen], optional [test.summary])
+// and CSV curve files. Everything the contract allows is accepted; everything else (a missing
+// or misspelt key, a wrong type, a bad value, a malformed CSV row) throws DataError naming the
+// file, the line or key and what was expected. Commands map DataError to exit code 2.
+#pragma once
+#include <filesystem>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace gf {
+
+struct DataError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct MeasuredSpecimen {
+  std::string shape;                  // "hex_prism" | "cylinder"
+  double height_mm = 0.0;
+  double side_mm = 0.0;               // hex_prism
+  double diameter_mm = 0.0;           // cylinder
+  int holes = 0;                      // hex_prism: 0 or 7
+  double hole_diameter_mm = 0.0;
+};
+
+struct MeasuredSummary {
+  double modulus_mpa = 0.0;
+  std::optional<double> poisson;
+  double peak_mpa = 0.0;
+  std::optional<double> strain_at_peak;
+};
+
+struct MeasuredCurve {
+  std::filesystem::path file;
+  std::vector<double> axial_strain, axial_stress_mpa;  // required columns
+  std::vector<double> lateral_strain, cracks;          // optional columns (empty if absent)
+};
+
+struct MeasuredTest {
+  std::string id, kind;               // kind: "ucs"
+  double platen_speed_m_s = 0.0;      // speed of each platen
+  double temperature_c = 0.0;
+  std::string role;                   // "calibrate" | "validate" | "" (the tool splits)
+  MeasuredSpecimen specimen;
+  std::optional<MeasuredCurve> curve;
+  std::optional<MeasuredSummary> summary;
+  int line = 0;                       // line of the [[test]] header in dataset.toml
+};
+
+struct MeasuredDataset {
+  std::filesystem::path folder, toml_file;
+  std::string name, material, reference;
+  std::vector<MeasuredTest> tests;
+};
+
+// Reads a data set from its folder or from its dataset.toml; loads every curve.
+MeasuredDataset read_measured_dataset(const std::filesystem::path& folder_or_toml);
+
+// Reads one curve file (CSV contract of the spec).
+MeasuredCurve read_measured_curve(const std::filesystem::path& csv);
+
+}  // namespace gf

@@ -42,7 +42,8 @@ size_t install_bonds(World& world, double gap_tolerance) {
     B.broke_step.push_back(0);
     ++added;
   }
-  world.neighbours.valid = false;  // new slots: lay out the force store again
+  world.neighbours.valid = false;  // new slots: lay out the force store again and
+  update_neighbours(world);        // re-estimate dt with the bond stiffnesses before any step
   return added;
 }
 

@@ -14,6 +14,8 @@ namespace {
 
 constexpr double kR = 0.25e-3;
 constexpr double kDt = 1e-7;
+constexpr double kBondKn = 424e6 / (2 * kR);   // eq. 2.2: kn_bar = E_bar* / (R1 + R2), Pa/m
+constexpr double kBondKs = kBondKn / 1.175;    // ks_bar = kn_bar / kappa_bar*
 
 BondMaterial weak_bond(double tensile, double cohesion) {
   BondMaterial b;
@@ -51,7 +53,7 @@ TEST_CASE("bond in tension: F = kn A dn, breaks in tension at sigma_c", "[analyt
   World w = make_pair(weak_bond(sigma_c, 1e9));
   w.particles.velocity[1] = {v, 0, 0};
   const BondGeometry g = bond_geometry(1.0, kR, kR);
-  const double kn = 424e6 / (2 * kR);
+  const double kn = kBondKn;
   for (int k = 1; k <= 50; ++k) {
     step(w);
     const double dn = v * kDt * k;  // opening after k increments
@@ -82,7 +84,7 @@ TEST_CASE("bond in shear: Fs = ks A ds, breaks in shear at c", "[analytic][bond]
   World w = make_pair(weak_bond(1e9, cohesion));
   w.particles.velocity[1] = {0, v, 0};
   const BondGeometry g = bond_geometry(1.0, kR, kR);
-  const double ks = 424e6 / (2 * kR) / 1.175;
+  const double ks = kBondKs;
   for (int k = 1; k <= 50; ++k) {
     step(w);
     const double ds = v * kDt * k;
@@ -106,7 +108,7 @@ TEST_CASE("bond in twist: Mt = ks J dtheta, breaks in shear at tau = |Mt| R / J"
   World w = make_pair(weak_bond(1e9, cohesion));
   w.particles.spin[1] = {omega, 0, 0};  // about the bond axis
   const BondGeometry g = bond_geometry(1.0, kR, kR);
-  const double ks = 424e6 / (2 * kR) / 1.175;
+  const double ks = kBondKs;
   for (int k = 1; k <= 50; ++k) {
     step(w);
     const double theta = omega * kDt * k;
@@ -130,7 +132,7 @@ TEST_CASE("bond in bending: Mb = kn I dtheta, breaks in tension at sigma = |Mb| 
   w.particles.spin[0] = {0, 0, -omega};
   w.particles.spin[1] = {0, 0, omega};
   const BondGeometry g = bond_geometry(1.0, kR, kR);
-  const double kn = 424e6 / (2 * kR);
+  const double kn = kBondKn;
   for (int k = 1; k <= 50; ++k) {
     step(w);
     const double theta = 2 * omega * kDt * k;

@@ -3,7 +3,9 @@
 // sqrt(I/k_r)); the step is f * min over bodies. Each candidate contact counts, touching or not
 // (it may close before the next rebuild), so the estimate is conservative between rebuilds.
 // Per contact the larger of the normal and shear stiffness enters every translational DOF; the
-// shear spring's lever arm adds ks R^2 to the rotational sum. Serial: runs at rebuilds only.
+// shear spring's lever arm adds ks R^2 to the rotational sum. A frictionless contact's shear
+// spring carries no force (|Fs| <= mu Fn = 0), so it adds nothing (genesis packs frictionless,
+// where this lifts dt by sqrt(kappa/0.4)). Serial: runs at rebuilds only.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -19,10 +21,11 @@ double estimate_timestep(const World& world) {
   std::vector<double> kt(n, 0.0), kr(n, 0.0);
   const auto& C = world.contacts;
   for (size_t c = 0; c < C.size(); ++c) {
-    const double k = std::max(C.kn[c], C.ks[c]);
+    const double ks = C.friction[c] > 0.0 ? C.ks[c] : 0.0;
+    const double k = std::max(C.kn[c], ks);
     for (uint32_t p : {C.i[c], C.j[c]}) {
       kt[p] += k;
-      kr[p] += C.ks[c] * P.radius[p] * P.radius[p];
+      kr[p] += ks * P.radius[p] * P.radius[p];
     }
   }
   const auto& B = world.bonds;
@@ -38,8 +41,9 @@ double estimate_timestep(const World& world) {
   const auto& W = world.wall_contacts;
   for (size_t c = 0; c < W.size(); ++c) {
     const uint32_t p = W.ball[c];
-    kt[p] += std::max(W.kn[c], W.ks[c]);
-    kr[p] += W.ks[c] * P.radius[p] * P.radius[p];
+    const double ks = W.friction[c] > 0.0 ? W.ks[c] : 0.0;
+    kt[p] += std::max(W.kn[c], ks);
+    kr[p] += ks * P.radius[p] * P.radius[p];
   }
   double dt = std::numeric_limits<double>::infinity();
   for (size_t p = 0; p < n; ++p) {

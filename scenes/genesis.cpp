@@ -9,7 +9,9 @@
 #include <vector>
 
 #include "kernels/bonding.hpp"
+#include "kernels/spatial_sort.hpp"
 #include "kernels/systems.hpp"
+#include "scenes/packing_stress.hpp"
 
 namespace gf {
 namespace {
@@ -21,6 +23,10 @@ constexpr uint64_t kCheckEvery = 50;         // steps between equilibrium checks
 constexpr int kFloaterRounds = 5;
 constexpr double kFloaterGrowth = 1.02;      // per round
 constexpr uint64_t kRelaxSteps = 200;
+constexpr int kStressIterations = 12;        // Newton steps on the isotropic stress, at most
+constexpr double kStressTolerance = 0.1;     // |p / sigma0 - 1| accepted
+constexpr double kMaxScaleShrink = 0.05;     // per step, on ln(radius scale)
+constexpr double kMaxScaleGrowth = 0.01;
 
 // Uniform double in [0, 1) from 53 random bits (bitwise the same with any standard library).
 double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
@@ -105,24 +111,6 @@ std::vector<uint32_t> contact_counts(const World& w) {
   return n;
 }
 
-// Mean stress from the contacts, p = (1/3V) sum_c F_c . L_c (compression positive), with L the
-// branch vector x2 - x1 (ball-ball) or centre to contact point (ball-wall).
-double mean_contact_stress(const World& w, double volume) {
-  const auto& P = w.particles;
-  double s = 0.0;
-  const auto& C = w.contacts;
-  for (size_t c = 0; c < C.size(); ++c)
-    if (C.normal_force[c] > 0.0)
-      s += C.normal_force[c] * norm(P.position[C.j[c]] - P.position[C.i[c]]);
-  const auto& W = w.wall_contacts;
-  for (size_t c = 0; c < W.size(); ++c) {
-    if (W.normal_force[c] <= 0.0) continue;
-    const double d = dot(P.position[W.ball[c]] - w.walls.point[W.wall[c]], w.walls.normal[W.wall[c]]);
-    s += W.normal_force[c] * d;
-  }
-  return s / (3.0 * volume);
-}
-
 void remove_flagged(World& w, const std::vector<uint8_t>& flag) {
   w.remove(flag);
   w.contacts = ContactTable{};
@@ -156,6 +144,39 @@ void zero_wall_contact_forces(World& w) {
     C.shear_force[c] = Vec3{};
     C.normal_force[c] = 0.0;
   }
+}
+
+// P&C 2004 step 2: all radii scaled uniformly until the vessel's mean stress p is within
+// kStressTolerance of sigma0, settling after each change. The first step is Newton's with dp/ds
+// from the touching contacts at fixed centres (packing_stress.hpp); p(s) is convex there
+// (contacts open as s falls), so it does not overshoot. The packing rearranges as it settles,
+// so later steps are secant steps on the settled p(ln s). Steering settles stop at ten times the
+// equilibrium ratio; a step that lands in tolerance is settled fully and checked again.
+// Returns the radius scale applied; sets the report's installed stress and unbalanced ratio.
+double install_isotropic_stress(World& w, std::vector<double>& radius, double volume,
+                                const PackingSpec& s, GenesisReport& rep) {
+  const double sigma0 = s.isotropic_stress;
+  double scale = 1.0, ratio = 1.0;
+  double p = mean_contact_stress(w, volume);
+  double slope = mean_stress_per_radius_scale(w, volume);  // dp / d ln s
+  for (int it = 0; it < kStressIterations; ++it) {
+    if (std::fabs(p / sigma0 - 1.0) <= kStressTolerance) {
+      rep.settle_steps += settle(w, s.equilibrium_ratio, s.max_settle_steps, ratio, {});
+      p = mean_contact_stress(w, volume);
+      if (std::fabs(p / sigma0 - 1.0) <= kStressTolerance) break;
+    }
+    const double step = slope > 0.0 ? (sigma0 - p) / slope : std::copysign(kMaxScaleGrowth, sigma0 - p);
+    const double previous_scale = scale, previous_p = p;
+    scale *= std::exp(std::clamp(step, -kMaxScaleShrink, kMaxScaleGrowth));
+    set_radii(w, radius, scale);
+    rep.settle_steps += settle(w, 10.0 * s.equilibrium_ratio, s.max_settle_steps, ratio, {});
+    p = mean_contact_stress(w, volume);
+    slope = (p - previous_p) / std::log(scale / previous_scale);
+  }
+  for (double& r : radius) r *= scale;
+  rep.installed_stress = p;
+  rep.unbalanced_ratio = ratio;
+  return scale;
 }
 
 void place_balls(World& w, const GrainShape& shape, const PackingSpec& s, size_t n,
@@ -204,18 +225,34 @@ size_t genesis_ball_count(const PackingSpec& s, double volume) {
   return static_cast<size_t>(std::llround((1.0 - s.porosity) * volume / mean_ball_volume(s)));
 }
 
+ContactMaterial packing_contact(const PackingSpec& s, const Materials& m) {
+  ContactMaterial c = m.contact;
+  if (s.modulus > 0.0) c.modulus = s.modulus;
+  if (s.stiffness_ratio > 0.0) c.stiffness_ratio = s.stiffness_ratio;
+  c.friction = 0.0;  // packing is frictionless (P&C step 1)
+  return c;
+}
+
 GenesisReport run_genesis(World& world, const GrainShape& shape, const PackingSpec& s,
                           const Materials& materials, const GenesisProgressFn& progress) {
   GenesisReport rep;
   world = World{};
   world.materials = materials;
-  world.materials.contact.friction = 0.0;  // packing is frictionless (P&C step 1)
-  world.materials.wall.friction = 0.0;
+  world.materials.contact = packing_contact(s, materials);
+  world.materials.wall = {world.materials.contact.modulus, world.materials.contact.stiffness_ratio, 0.0};
   const double H = shape.height();
   const double vessel_volume = shape.vessel_area * H;
   std::mt19937_64 rng(s.seed);
   std::vector<double> radius;
   place_balls(world, shape, s, genesis_ball_count(s, vessel_volume), rng, radius);
+  {  // rows into Morton order (spatial_sort.hpp): placed at random, balls move little after
+    const std::vector<uint32_t> order =
+        morton_order(world.particles.position, 2.0 * s.radius_min * s.radius_ratio);
+    world.permute(order);
+    std::vector<double> target(radius.size());
+    for (size_t k = 0; k < order.size(); ++k) target[k] = radius[order[k]];
+    radius = std::move(target);
+  }
   rep.balls_placed = world.particles.size();
   world.add_wall("bottom", WallKind::Platen, {0, 0, shape.lo.z}, {0, 0, 1}, 0.0);
   world.add_wall("top", WallKind::Platen, {0, 0, shape.hi.z}, {0, 0, -1}, 0.0);
@@ -228,10 +265,16 @@ GenesisReport run_genesis(World& world, const GrainShape& shape, const PackingSp
     run_steps(world, kStepsPerIncrement);
     if (progress) progress("expand", static_cast<double>(k) / kGrowthIncrements);
   }
-  rep.settle_steps = settle(world, s.equilibrium_ratio, s.max_settle_steps, rep.unbalanced_ratio,
-                            progress);
+  // with sigma0 to install, the packing at the target porosity is only a start: settled loosely
+  const bool relax_to_sigma0 = s.isotropic_stress > 0.0;
+  rep.settle_steps = settle(world, (relax_to_sigma0 ? 10.0 : 1.0) * s.equilibrium_ratio,
+                            s.max_settle_steps, rep.unbalanced_ratio, progress);
+  rep.locked_in_stress = rep.installed_stress = mean_contact_stress(world, vessel_volume);
+  if (relax_to_sigma0) {
+    if (progress) progress("isotropic stress", 0.0);
+    rep.radius_scale = install_isotropic_stress(world, radius, vessel_volume, s, rep);
+  }
   rep.settled = rep.unbalanced_ratio < s.equilibrium_ratio;
-  rep.locked_in_stress = mean_contact_stress(world, vessel_volume);
 
   std::vector<uint8_t> outside(world.particles.size(), 0);  // carve holes and curved faces
   for (size_t p = 0; p < world.particles.size(); ++p)
@@ -268,7 +311,7 @@ GenesisReport run_genesis(World& world, const GrainShape& shape, const PackingSp
   world.materials = materials;
   remove_confining_walls(world);
   world.contacts = ContactTable{};
-  const double rmean = 0.5 * s.radius_min * (1.0 + s.radius_ratio);
+  const double rmean = 0.5 * s.radius_min * (1.0 + s.radius_ratio) * rep.radius_scale;
   rep.bonds = install_bonds(world, s.bond_gap * rmean);
   update_neighbours(world);
   size_t touching = 0;

@@ -2,8 +2,9 @@
 // with the PFC 5 stress relief): balls with radii uniform in [Rmin, Rmax] placed at random at
 // half size inside the vessel (the shape's lateral walls and the two platens), radii grown to
 // full size, cycled with zero friction to equilibrium (mean unbalanced-force ratio below a
-// threshold), balls outside the solid carved away (holes, curved faces), floaters grown then
-// removed, parallel bonds installed, all contact forces zeroed (locked-in stress relieved),
+// threshold), optionally all radii scaled down to a low isotropic stress (P&C sigma0), balls
+// outside the solid carved away (holes, curved faces), floaters grown then removed, parallel
+// bonds installed, all contact forces zeroed (locked-in stress relieved),
 // lateral walls removed, platens kept. Same shape, packing and seed: bitwise the same specimen.
 #pragma once
 #include <cstdint>
@@ -27,7 +28,9 @@ struct GenesisReport {
   double porosity_mean_radius = 0.0;  // 1 - N 4/3 pi Rmean^3 / V_solid (P&C count rule)
   double coordination = 0.0;    // mean touching contacts per ball at bonding (ball-ball)
   double bonds_per_ball = 0.0;  // 2 bonds / balls
-  double locked_in_stress = 0.0;  // mean stress of the settled packing before relief, Pa
+  double locked_in_stress = 0.0;  // mean stress of the settled packing at the target porosity, Pa
+  double installed_stress = 0.0;  // mean stress at bonding: isotropic_stress if set, else locked-in
+  double radius_scale = 1.0;      // uniform radius factor that installed isotropic_stress
   double residual_stress = 0.0;   // mean platen stress after relief and relaxation, Pa
   double unbalanced_ratio = 0.0;  // at the end of settling
   uint64_t settle_steps = 0, steps = 0;
@@ -41,6 +44,9 @@ using GenesisProgressFn = std::function<void(const char*, double)>;
 // (normal +z), "top" at z = hi.z (normal -z).
 GenesisReport run_genesis(World& world, const GrainShape& shape, const PackingSpec& packing,
                           const Materials& materials, const GenesisProgressFn& progress = {});
+
+// The frictionless linear contact genesis packs with (PackingSpec::modulus, stiffness_ratio).
+ContactMaterial packing_contact(const PackingSpec& packing, const Materials& materials);
 
 // Mean unbalanced-force ratio (PFC ratio-average): mean |resultant force| over the balls divided
 // by the mean normal force of the touching ball-ball and ball-wall contacts (0 if none touch).

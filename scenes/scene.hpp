@@ -38,6 +38,11 @@ struct PackingSpec {
   double equilibrium_ratio = 1e-3;  // settle until mean unbalanced / mean contact force < this
   uint64_t max_settle_steps = 20000;  // cap on the settling cycles
   uint32_t min_contacts = 3;        // floaters have fewer contacts than this
+  double isotropic_stress = 0.0;    // Pa; > 0: radii scaled to this vessel stress before bonding
+  // Linear contacts of the packing (ball-ball and ball-vessel, frictionless), so that a packing
+  // need not change when the micro-parameters do; 0: the material's contact modulus / ratio.
+  double modulus = 0.0;             // Pa
+  double stiffness_ratio = 0.0;
 };
 
 struct LoadingSpec {

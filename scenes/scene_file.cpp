@@ -243,6 +243,9 @@ const std::vector<Section>& scene_schema() {
       number<S>("equilibrium_ratio", 1.0, Rule::OpenUnit, [](S& d) -> double& { return d.packing.equilibrium_ratio; }),
       count<S, uint64_t>("max_settle_steps", 0, [](S& d) -> uint64_t& { return d.packing.max_settle_steps; }),
       count<S, uint32_t>("min_contacts", 0, [](S& d) -> uint32_t& { return d.packing.min_contacts; }),
+      number<S>("modulus_mpa", kMpa, Rule::NonNegative, [](S& d) -> double& { return d.packing.modulus; }),
+      number<S>("stiffness_ratio", 1.0, Rule::NonNegative, [](S& d) -> double& { return d.packing.stiffness_ratio; }),
+      number<S>("isotropic_stress_mpa", kMpa, Rule::NonNegative, [](S& d) -> double& { return d.packing.isotropic_stress; }),
     }});
     s.push_back({"material", {
       number<S>("density_kg_m3", 1.0, Rule::Positive, [](S& d) -> double& { return d.materials.density; }),
@@ -533,6 +536,7 @@ SceneDescription paper_intact_scene() {
   s.name = "paper-intact";
   s.output.folder = "runs/paper-intact";
   s.loading.density_scaling = 100.0;  // quasi-static: changes E and peak < 2 % (test_uniaxial)
+  s.packing.isotropic_stress = 0.1e6; // P&C 2004 sigma0
   s.source_file = "(built-in paper-intact)";
   return s;
 }

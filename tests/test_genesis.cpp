@@ -40,3 +40,89 @@ TEST_CASE("genesis of a small hexagonal prism reaches the porosity and is reliev
   CHECK(r.locked_in_stress > 1e6);
   CHECK(r.residual_stress < 1e-3 * r.locked_in_stress);
 }
+
+namespace {
+
+// Mean bonds per ball over the balls farther than `margin` from every face of the prism (the
+// walls have no bonds, so a ball near one has fewer).
+double interior_bonds_per_ball(const gf::World& w, const gf::GrainShape& shape, double margin) {
+  std::vector<int> n(w.particles.size(), 0);
+  for (size_t b = 0; b < w.bonds.size(); ++b) { ++n[w.bonds.i[b]]; ++n[w.bonds.j[b]]; }
+  double sum = 0.0;
+  size_t count = 0;
+  for (size_t p = 0; p < n.size(); ++p) {
+    if (shape.signed_distance(w.particles.position[p]) > -margin) continue;
+    sum += n[p];
+    ++count;
+  }
+  return sum / static_cast<double>(count);
+}
+
+// Largest centre displacement between two specimens of the same balls.
+double largest_shift(const gf::World& a, const gf::World& b) {
+  double d = 0.0;
+  for (size_t p = 0; p < a.particles.size(); ++p)
+    d = std::max(d, gf::norm(a.particles.position[p] - b.particles.position[p]));
+  return d;
+}
+
+}  // namespace
+
+TEST_CASE("a low isotropic stress before bonding leaves a near-isostatic packing", "[genesis]") {
+  // P&C 2004 step 2: radii shrink uniformly until the vessel stress is sigma0. A frictionless
+  // packing at vanishing pressure is isostatic, coordination 6 (Z - 6 ~ sqrt(p/E) above it);
+  // bonds join exactly the touching pairs, so interior balls carry about 6 bonds, against the
+  // 8-9 of the same packing bonded at its target porosity.
+  gf::GrainSpec g;
+  g.side = 3.0e-3;
+  g.height = 6.0e-3;
+  const gf::GrainShape shape = gf::make_grain_shape(g);
+  gf::PackingSpec pack;
+  pack.seed = 3;
+  gf::World dense, relaxed;
+  const gf::GenesisReport d = gf::run_genesis(dense, shape, pack, gf::Materials{});
+  pack.isotropic_stress = 0.1e6;
+  const gf::GenesisReport r = gf::run_genesis(relaxed, shape, pack, gf::Materials{});
+  const double margin = 2.0 * pack.radius_min * pack.radius_ratio;
+  const double z_dense = interior_bonds_per_ball(dense, shape, margin);
+  const double z = interior_bonds_per_ball(relaxed, shape, margin);
+  INFO("installed " << r.installed_stress << " Pa, scale " << r.radius_scale << ", porosity "
+       << r.porosity_ball_volume << " (dense " << d.porosity_ball_volume << "), interior bonds/ball "
+       << z << " (dense " << z_dense << "), floaters removed " << r.floaters_removed);
+  CHECK(std::fabs(r.installed_stress / pack.isotropic_stress - 1.0) <= 0.1);
+  CHECK(d.locked_in_stress > 100.0 * pack.isotropic_stress);
+  CHECK(r.radius_scale < 0.97);
+  CHECK(r.porosity_ball_volume > d.porosity_ball_volume + 0.05);
+  CHECK(z > 5.6);
+  CHECK(z < 6.6);
+  CHECK(z_dense > z + 1.5);
+}
+
+TEST_CASE("a packing pinned to its own contacts does not depend on the micro-parameters", "[genesis]") {
+  // Up to bonding the two geneses are the same computation. The 200 relaxation steps after it
+  // run with the real materials on the residual stress of the relief (a few Pa, see above: a
+  // strain of ~1e-8, so shifts of ~1e-10 m = 1e-6 Rmin that differ with the stiffnesses); unpinned, the genesis timestep follows the contact stiffness ratio and the
+  // packings are different ones (shifts of the order of a radius).
+  const gf::GrainShape shape = gf::make_grain_shape(small_hex());
+  gf::PackingSpec pack;
+  pack.seed = 5;
+  pack.modulus = 424e6;
+  pack.stiffness_ratio = 1.175;
+  gf::Materials other;
+  other.contact.modulus = 900e6;
+  other.contact.stiffness_ratio = 2.5;
+  other.wall.modulus = 300e6;
+  other.bond.modulus = 1.5e9;
+  other.bond.tensile_strength = 3e6;
+  gf::World a, b;
+  gf::run_genesis(a, shape, pack, gf::Materials{});
+  gf::run_genesis(b, shape, pack, other);
+  REQUIRE(a.particles.size() == b.particles.size());
+  CHECK(a.particles.radius == b.particles.radius);
+  CHECK(a.bonds.size() == b.bonds.size());
+  CHECK(largest_shift(a, b) < 1e-5 * pack.radius_min);
+  pack.modulus = pack.stiffness_ratio = 0.0;
+  gf::World c;
+  gf::run_genesis(c, shape, pack, other);
+  CHECK((c.particles.size() != a.particles.size() || largest_shift(c, a) > 0.1 * pack.radius_min));
+}

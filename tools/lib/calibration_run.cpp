@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "scenes/genesis.hpp"
 #include "tools/lib/calibration_model.hpp"
 
 namespace gf {
@@ -53,9 +54,15 @@ nlohmann::json spread_json(const SeedSpread& s, const CalibrationTargets& t) {
 
 }  // namespace
 
-StagedCalibration run_staged_calibration(const SceneDescription& scene, const CalibrationTargets& targets,
+StagedCalibration run_staged_calibration(const SceneDescription& given, const CalibrationTargets& targets,
                                          const StagedCalibrationOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
+  // The packing contacts are pinned to the given scene's, so that every run, the spread and the
+  // calibrated scene pack alike whatever micro-parameters they carry.
+  SceneDescription scene = given;
+  const ContactMaterial packed_with = packing_contact(given.packing, given.materials);
+  scene.packing.modulus = packed_with.modulus;
+  scene.packing.stiffness_ratio = packed_with.stiffness_ratio;
   const auto make_model = o.make_model ? o.make_model : packed_simulator_model;
   const auto make_check_model = o.make_check_model ? o.make_check_model : simulator_model;
   StagedCalibration c;

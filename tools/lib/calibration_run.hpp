@@ -4,11 +4,12 @@
 // of the first stage (usually one to three runs); then the seed-to-seed spread of the result
 // on the full specimen over several packing seeds. The stages pack once per seed and re-assign
 // the parameters (packed_simulator_model); the spread runs the calibrated scene as `grainfrac
-// run` would, with a fresh genesis per seed (simulator_model), so it is what a user gets. A
-// fresh genesis packs with the calibrated stiffnesses, which shifts E and the peak by a few
-// per cent on average; if the seed mean misses a tolerance, one secant step on the mean (the
-// exact scalings E ~ moduli, peak ~ strengths dominate it) corrects the parameters and the
-// spread is run again (kept only if the mean got closer).
+// run` would, with a fresh genesis per seed (simulator_model), so it is what a user gets. The
+// packing contacts (packing.modulus_mpa, packing.stiffness_ratio) are pinned to the given
+// scene's in every run and in the calibrated scene, so a fresh genesis packs as the search
+// did. If the seed mean misses a tolerance, one secant step on the mean (the exact scalings
+// E ~ moduli, peak ~ strengths dominate it) corrects the parameters and the spread is run
+// again (kept only if the mean got closer).
 #pragma once
 #include <functional>
 #include <string>

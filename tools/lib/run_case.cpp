@@ -55,6 +55,8 @@ nlohmann::json summary_json(const SceneDescription& scene, const Specimen& sp, c
                    {"porosity_mean_radius", g.porosity_mean_radius},
                    {"coordination", g.coordination}, {"bonds_per_ball", g.bonds_per_ball},
                    {"locked_in_stress_Pa", g.locked_in_stress},
+                   {"installed_stress_Pa", g.installed_stress},
+                   {"radius_scale", g.radius_scale},
                    {"residual_stress_Pa", g.residual_stress},
                    {"unbalanced_ratio", g.unbalanced_ratio}, {"settled", g.settled},
                    {"genesis_steps", g.steps}};

@@ -122,6 +122,7 @@ TEST_CASE("phase detector finds the constructed initiation and stable-propagatio
   REQUIRE(f.stable.found);
   CHECK(f.stable.row == knee);
   CHECK(f.stable.stress_ratio == Approx(0.80).margin(0.005));
+  REQUIRE(f.unstable.found);
   CHECK(f.unstable.row == 300);
   CHECK(f.elastic_breaks.total() == 2);
   CHECK(f.initiation_breaks.tensile == knee - init + 1);
@@ -141,6 +142,16 @@ TEST_CASE("phase detector: no sustained cracking before the peak means no initia
   CHECK_FALSE(f.stable.found);
   CHECK(f.elastic_breaks.total() == 2);
   CHECK(f.unstable_breaks.total() == 2000);
+}
+
+TEST_CASE("phase detector: a run stopped while the stress still rises has no peak", "[unit][phases]") {
+  ConstructedRun run = parabolic_run();
+  run.rows.resize(250);  // stopped at 5/6 of the strain at peak, the stress rising
+  add_breaks(run, run.first_row_at(0.65), run.first_row_at(0.80));
+  const FracturePhases f = detect_fracture_phases(run.rows);
+  CHECK(f.peak_row == 249);
+  CHECK_FALSE(f.unstable.found);
+  CHECK(f.initiation.found);
 }
 
 TEST_CASE("phase detector: a linear crack curve has no distinct stable-propagation onset",

@@ -74,6 +74,9 @@ FracturePhases detect_fracture_phases(const std::vector<HistoryRow>& h, const Ph
   f.breaks_at_end = breaks(h.back());
   f.end_stress_ratio = f.peak_stress > 0.0 ? h.back().axial_stress / f.peak_stress : 0.0;
   f.unstable = mark_at(h, f.peak_row, f.peak_stress);
+  double lowest_after = f.peak_stress;
+  for (size_t k = f.peak_row + 1; k < h.size(); ++k) lowest_after = std::min(lowest_after, h[k].axial_stress);
+  f.unstable.found = lowest_after < (1.0 - rules.peak_drop) * f.peak_stress;
   f.initiation = find_initiation(h, f, rules);
   f.stable = find_stable_onset(h, f, rules);
 

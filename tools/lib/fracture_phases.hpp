@@ -16,7 +16,9 @@
 //    with both axes scaled to [0,1]. For a slow-then-fast (convex) crack curve it is where the
 //    crack rate jumps; for a bilinear curve it is exactly the kink. If no row lies more than
 //    `min_knee_depth` below the chord the growth has no distinct second rate: not found.
-//  * Unstable propagation = from the peak to the end of the run.
+//  * Unstable propagation = from the peak to the end of the run, found only if the stress falls
+//    by `peak_drop` after the peak (a run stopped at its strain limit while the stress still
+//    rises has a largest stress but no peak).
 // Each phase carries its start row, the stress ratio sigma/peak there, and its breaks by mode.
 #pragma once
 #include <cstddef>
@@ -32,6 +34,8 @@ struct PhaseRules {
   uint64_t min_cracks = 3;            // ... and at least this many breaks
   double max_gap = 0.05;              // largest quiet strain gap inside a run / strain at peak
   double min_knee_depth = 0.02;       // knee below the normalised chord by at least this
+  double peak_drop = 0.05;            // the largest stress is a peak only if the stress after it
+                                      // falls below (1 - peak_drop) x it
 };
 
 struct PhaseBreaks {
@@ -53,7 +57,7 @@ struct FracturePhases {
   uint64_t breaks_at_peak = 0, breaks_at_end = 0;
   PhaseMark initiation;               // end of the elastic phase
   PhaseMark stable;                   // onset of stable propagation
-  PhaseMark unstable;                 // the peak (always found when there is a history)
+  PhaseMark unstable;                 // the peak, found if the stress falls after it
   double end_stress_ratio = 0.0;      // stress at the last row / peak
   PhaseBreaks elastic_breaks, initiation_breaks, stable_breaks, unstable_breaks;
 };

@@ -37,20 +37,20 @@ Specimen build_lattice(World& world, const SceneDescription& scene) {
 
 }  // namespace
 
+GrainShape scene_grain_shape(const GrainSpec& grain) {
+  if (grain.shape != "mesh") return make_grain_shape(grain);
+  MeshGrainSettings m;
+  m.voxel = grain.mesh_voxel;  // 0: the level set's default (1/100 of the smallest edge)
+  return make_mesh_grain_shape(grain.mesh_file, m);  // file in millimetres
+}
+
 Specimen build_specimen(World& world, const SceneDescription& scene,
                         const GenesisProgressFn& progress) {
   Specimen sp;
   if (scene.grain.shape == "lattice") {
     sp = build_lattice(world, scene);
   } else {
-    GrainShape shape;
-    if (scene.grain.shape == "mesh") {
-      MeshGrainSettings m;
-      m.voxel = scene.grain.mesh_voxel;  // 0: the level set's default (1/100 of the smallest edge)
-      shape = make_mesh_grain_shape(scene.grain.mesh_file, m);  // file in millimetres
-    } else {
-      shape = make_grain_shape(scene.grain);
-    }
+    const GrainShape shape = scene_grain_shape(scene.grain);
     sp.kind = shape.kind;
     sp.area = shape.cross_section;
     sp.volume = shape.volume;

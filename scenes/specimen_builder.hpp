@@ -21,6 +21,10 @@ struct Specimen {
   std::vector<JointActivation> joints;
 };
 
+// The grain shape of a genesis scene (not "lattice"): analytic, or the level set of the mesh
+// file (millimetres). Throws MeshFileError for a bad mesh file.
+GrainShape scene_grain_shape(const GrainSpec& grain);
+
 // Replaces `world` by the scene's specimen between the platens "bottom" and "top".
 // Throws std::invalid_argument for a scene it cannot build (e.g. a plane crossing no bond).
 Specimen build_specimen(World& world, const SceneDescription& scene,

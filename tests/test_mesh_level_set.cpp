@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <random>
 #include <sstream>
 
@@ -222,6 +223,27 @@ TEST_CASE("grainfrac mesh --check exits 2 on a bad mesh and 0 on a good one", "[
   CHECK(WEXITSTATUS(bad) == 2);
   write_obj(scratch("ok.obj"), unit_cube(), "cube");
   const int good = std::system((bin + " mesh --check " + scratch("ok.obj").string() + " > /dev/null 2>&1").c_str());
+  CHECK(WEXITSTATUS(good) == 0);
+}
+
+TEST_CASE("grainfrac check reads a mesh grain's file and exits 2 when it is bad", "[mesh][cli]") {
+  write_text(scratch("broken.stl"), "solid x\n facet normal 0 0 1\n  outer loop\n   vertex 0 0\n");
+  write_obj(scratch("ok.obj"), unit_cube(), "cube");
+  const auto scene = [](const char* mesh) {
+    const fs::path f = scratch(std::string("scene_") + mesh + ".toml");
+    write_text(f, std::string("name = \"m\"\n[grain]\nshape = \"mesh\"\nmesh_file = \"") + mesh +
+                      "\"\n[packing]\nradius_min_mm = 0.05\nradius_ratio = 1.5\nporosity = 0.3\n");
+    return f.string();
+  };
+  const std::string bin = GRAINFRAC_BINARY;
+  const fs::path log = scratch("check.log");
+  const int bad = std::system((bin + " check " + scene("broken.stl") + " > " + log.string() + " 2>&1").c_str());
+  CHECK(WEXITSTATUS(bad) == 2);
+  std::ifstream in(log);
+  const std::string said((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  CHECK_THAT(said, Catch::Contains("grain.mesh_file") && Catch::Contains("broken.stl"));
+  CHECK_THAT(said, !Catch::Contains(": ok:"));
+  const int good = std::system((bin + " check " + scene("ok.obj") + " > /dev/null 2>&1").c_str());
   CHECK(WEXITSTATUS(good) == 0);
 }
 

@@ -1,5 +1,6 @@
 // cmd_check.cpp: `grainfrac check SCENE...`: validates scene files without running them; prints
 // each resolved scene's key figures, or the first error (file, line, key) with exit code 2.
+// A mesh grain's file is read and its level set built, so a bad mesh fails here too.
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -7,6 +8,8 @@
 
 #include "scenes/genesis.hpp"
 #include "scenes/grain_shape.hpp"
+#include "scenes/mesh_level_set.hpp"
+#include "scenes/specimen_builder.hpp"
 #include "scenes/scene_file.hpp"
 #include "tools/commands/commands.hpp"
 
@@ -21,15 +24,20 @@ int check(const std::vector<std::string>& files, bool print) {
         std::printf("%s", write_scene(s).c_str());
         continue;
       }
+      size_t balls = 0;  // a mesh is read and its level set built before "ok" is printed
+      if (s.grain.shape != "lattice") {
+        const GrainShape g = scene_grain_shape(s.grain);
+        balls = genesis_ball_count(s.packing, g.vessel_area * g.height());
+      }
       std::printf("%s: ok: scene '%s', shape %s, %zu joint plane(s)", f.c_str(), s.name.c_str(),
                   s.grain.shape.c_str(), s.joints.size());
-      if (s.grain.shape != "lattice" && s.grain.shape != "mesh") {
-        const GrainShape g = make_grain_shape(s.grain);
-        std::printf(", about %zu balls", genesis_ball_count(s.packing, g.vessel_area * g.height()));
-      }
+      if (balls > 0) std::printf(", about %zu balls", balls);
       std::printf("\n");
     } catch (const SceneError& e) {
       std::cerr << "grainfrac check: " << e.what() << '\n';
+      return kExitBadInput;
+    } catch (const MeshFileError& e) {
+      std::cerr << "grainfrac check: " << f << ": grain.mesh_file: " << e.what() << '\n';
       return kExitBadInput;
     }
   }

@@ -5,7 +5,7 @@
 // Per contact the larger of the normal and shear stiffness enters every translational DOF; the
 // shear spring's lever arm adds ks R^2 to the rotational sum. A frictionless contact's shear
 // spring carries no force (|Fs| <= mu Fn = 0), so it adds nothing (genesis packs frictionless,
-// where this lifts dt by sqrt(kappa/0.4)). Serial: runs at rebuilds only.
+// where this lifts dt by 1/sqrt(0.4 kappa), 1.46 at kappa = 1.175). Serial: at rebuilds only.
 #include <algorithm>
 #include <cmath>
 #include <limits>

@@ -21,7 +21,8 @@
 
 namespace {
 
-// Hand counts of the kernels as written (kernels/contact_forces.cpp, bond_forces.cpp): flops
+// Hand counts of the two laws as separate kernels (the pair kernel, kernels/pair_forces.cpp,
+// shares a bonded pair's geometry between them, so they overstate it a little): flops
 // count +, -, * and comparisons as one; sqrt, div and sincos are listed apart (each is one
 // instruction or call of ~15-40 cycles). Bytes: per-item columns read + written, the three
 // force-store slots (72 B), and the particle data (x, v, w, R: 80 B per ball) amortised over
@@ -62,31 +63,30 @@ void roofline_counters(benchmark::State& state, double items, double flops, doub
   state.counters["B/item"] = bytes;
 }
 
-void BM_ContactKernel(benchmark::State& state) {
+// Items = contact rows + bonds (each is one law evaluation); ns/pair = per contact row.
+void BM_PairKernel(benchmark::State& state) {
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, state.range(0));
   gf::World& w = loaded_specimen();
   size_t touching = 0;
   for (double f : w.contacts.normal_force) touching += f > 0.0;
-  for (auto _ : state) gf::compute_contact_forces(w);
-  roofline_counters(state, static_cast<double>(w.contacts.size()), kContactFlops, kContactBytes);
-  state.counters["contacts/ball"] = 2.0 * w.contacts.size() / w.particles.size();
-  state.counters["touching"] = static_cast<double>(touching) / w.contacts.size();
-}
-
-void BM_BondKernel(benchmark::State& state) {
-  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, state.range(0));
-  gf::World& w = loaded_specimen();
   const auto saved = w.bonds;  // a bond that breaks would stop being timed: restore each batch
   for (auto _ : state) {
-    gf::compute_bond_forces(w);
+    gf::compute_pair_forces(w);
     if (w.bonds_broken_this_step) {
       state.PauseTiming();
       w.bonds = saved;
       state.ResumeTiming();
     }
   }
-  roofline_counters(state, static_cast<double>(w.bonds.size()), kBondFlops, kBondBytes);
-  state.counters["bonds/ball"] = 2.0 * w.bonds.size() / w.particles.size();
+  const double contacts = static_cast<double>(w.contacts.size());
+  const double bonds = static_cast<double>(w.bonds.size());
+  roofline_counters(state, contacts + bonds, (kContactFlops * contacts + kBondFlops * bonds) / (contacts + bonds),
+                    (kContactBytes * contacts + kBondBytes * bonds) / (contacts + bonds));
+  state.counters["ns/pair"] = benchmark::Counter(contacts * 1e-9, benchmark::Counter::kIsIterationInvariantRate |
+                                                                      benchmark::Counter::kInvert);
+  state.counters["contacts/ball"] = 2.0 * contacts / w.particles.size();
+  state.counters["bonds/ball"] = 2.0 * bonds / w.particles.size();
+  state.counters["touching"] = static_cast<double>(touching) / contacts;
 }
 
 void BM_Gather(benchmark::State& state) {
@@ -162,8 +162,7 @@ void BM_PeakMulAdd(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_ContactKernel)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_BondKernel)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PairKernel)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Gather)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Integrate)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_BroadphaseRebuild)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);

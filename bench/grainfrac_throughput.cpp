@@ -75,7 +75,8 @@ size_t world_bytes(const gf::World& w) {
        bytes(B.bend_moment) + bytes(B.normal) + bytes(B.broke_step);
   const auto& S = w.store;
   s += bytes(S.force) + bytes(S.torque1) + bytes(S.torque2) + bytes(S.offset) + bytes(S.entry);
-  s += bytes(w.neighbours.position_at_build);
+  s += bytes(w.neighbours.position_at_build) + bytes(w.neighbours.contact_bond) +
+       bytes(w.neighbours.lone_bonds);
   return s;
 }
 
@@ -120,13 +121,13 @@ double thread_cpu_seconds() {
 }
 
 // Steps `steps` times through the systems one by one (as step() does after its first step), accumulating each system's thread CPU time.
-void time_systems(gf::World& w, uint64_t steps, double (&t)[7]) {
-  void (*const systems[7])(gf::World&) = {  // the order of step()
-      gf::integrate, [](gf::World& x) { gf::update_neighbours(x); }, gf::compute_contact_forces,
-      [](gf::World& x) { gf::compute_bond_forces(x); }, gf::record_cracks, gf::compute_wall_forces,
+void time_systems(gf::World& w, uint64_t steps, double (&t)[6]) {
+  void (*const systems[6])(gf::World&) = {  // the order of step()
+      gf::integrate, [](gf::World& x) { gf::update_neighbours(x); },
+      [](gf::World& x) { gf::compute_pair_forces(x); }, gf::record_cracks, gf::compute_wall_forces,
       gf::gather_forces};
   for (uint64_t k = 0; k < steps; ++k)
-    for (int s = 0; s < 7; ++s) {
+    for (int s = 0; s < 6; ++s) {
       const double t0 = thread_cpu_seconds();
       systems[s](w);
       t[s] += thread_cpu_seconds() - t0;
@@ -152,18 +153,18 @@ int run_case(const std::string& name, int threads, uint64_t steps_arg) {
   const double wall = seconds_since(t0);
   const double cpu = cpu_seconds() - cpu0;
   const size_t interactions = w.contacts.size() + intact_bonds(w) + w.wall_contacts.size();
-  double t[7] = {0, 0, 0, 0, 0, 0, 0};
+  double t[6] = {0, 0, 0, 0, 0, 0};
   if (threads == 1) time_systems(w, steps, t);  // per-system CPU time: meaningful at 1 thread
   else for (uint64_t k = 0; k < steps; ++k) gf::step(w);  // same trajectory length for the hash
   const long hwm = status_kb("VmHWM");
   const double per_step = wall / steps;
-  std::printf("%-15s %2d %7zu %7zu %7zu %6.2f %6.2f %8.3f %8.3f %8.2f %8.2f %8.1f %6.1f %6.1f | %5.1f %5.1f %5.1f %5.1f %5.1f %5.1f %5.1f | %3llu %016llx\n",
+  std::printf("%-15s %2d %7zu %7zu %7zu %6.2f %6.2f %8.3f %8.3f %8.2f %8.2f %8.1f %6.1f %6.1f | %5.1f %5.1f %6.1f %5.1f %5.1f %5.1f | %3llu %016llx\n",
               name.c_str(), threads, n, w.contacts.size(), intact_bonds(w),
               2.0 * w.contacts.size() / n, 2.0 * intact_bonds(w) / n, per_step * 1e3,
               cpu / steps * 1e3, n / per_step / 1e6, n * steps / cpu / 1e6, interactions / per_step / 1e6,
               static_cast<double>(world_bytes(w)) / n, 1024.0 * (hwm - rss0) / n,
               t[0] / steps * 1e6, t[1] / steps * 1e6, t[2] / steps * 1e6, t[3] / steps * 1e6,
-              t[4] / steps * 1e6, t[5] / steps * 1e6, t[6] / steps * 1e6,
+              t[4] / steps * 1e6, t[5] / steps * 1e6,
               static_cast<unsigned long long>(w.neighbours.builds - builds0),
               static_cast<unsigned long long>(state_hash(w)));
   std::fflush(stdout);
@@ -194,12 +195,12 @@ int main(int argc, char** argv) {
               "# Mps/cpus: million particle-steps per CPU-second (per-core rate); Mps/s: million particle-steps/s; Mint/s: million interaction\n"
               "# updates/s (candidate contacts + intact bonds + wall contacts); B/ball: bytes of the world's\n"
               "# columns per ball; HWM/ball: peak RSS above start per ball; us per system (thread CPU time,\n"
-              "# 1 thread only): integrate, neighbours, contacts, bonds, cracks, walls, gather; rb: rebuilds in the timed window;\n"
+              "# 1 thread only): integrate, neighbours, pairs (contacts and bonds), cracks, walls, gather; rb: rebuilds in the timed window;\n"
               "# state hash: FNV-1a of all positions and spins at the end (equal = bitwise-equal run)\n");
-  std::printf("%-15s %2s %7s %7s %7s %6s %6s %8s %8s %8s %8s %8s %6s %6s | %5s %5s %5s %5s %5s %5s %5s | %3s %s\n",
+  std::printf("%-15s %2s %7s %7s %7s %6s %6s %8s %8s %8s %8s %8s %6s %6s | %5s %5s %6s %5s %5s %5s | %3s %s\n",
               "case", "th", "balls", "contact", "bonds", "c/ball", "b/ball", "ms/step", "cpu-ms", "Mps/s",
               "Mps/cpus",
-              "Mint/s", "B/ball", "HWM/b", "integ", "nbr", "cont", "bond", "crack", "wall", "gathr", "rb", "state hash");
+              "Mint/s", "B/ball", "HWM/b", "integ", "nbr", "pairs", "crack", "wall", "gathr", "rb", "state hash");
   std::fflush(stdout);
   for (const auto& c : cases)
     for (int t : threads) {

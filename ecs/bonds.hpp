@@ -36,4 +36,6 @@ struct BondTable {
   size_t size() const { return i.size(); }
 };
 
+inline constexpr uint32_t kNoBond = 0xffffffffu;
+
 }  // namespace gf

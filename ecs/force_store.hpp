@@ -21,6 +21,13 @@ struct ForceStore {
   std::vector<uint32_t> entry;     // (incidences) slot << 1 | side (0: body 1, 1: body 2)
   size_t contact_begin = 0, bond_begin = 0, wall_begin = 0;
   size_t slots() const { return force.size(); }
+
+  void set(size_t slot, const Vec3& f, const Vec3& t1, const Vec3& t2) {
+    force[slot] = f;
+    torque1[slot] = t1;
+    torque2[slot] = t2;
+  }
+  void clear(size_t slot) { set(slot, Vec3{}, Vec3{}, Vec3{}); }
 };
 
 }  // namespace gf

@@ -36,6 +36,9 @@ struct NeighbourState {
   double skin = 0.0;            // Verlet skin, m (0: chosen from the radii)
   std::vector<Vec3> position_at_build;  // (particles)
   std::vector<Vec3> wall_point_at_build;  // (walls)
+  std::vector<uint32_t> contact_bond;  // (contacts) bond row on the contact's pair, or kNoBond
+  std::vector<uint32_t> lone_bonds;    // bond rows whose pair is no candidate contact (or a
+                                       // second bond on one pair), ascending
   bool valid = false;           // false forces a rebuild on the next step
   uint64_t builds = 0;          // number of rebuilds so far (diagnostic)
 };

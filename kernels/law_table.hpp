@@ -11,26 +11,17 @@
 
 #include "ecs/contacts.hpp"
 #include "ecs/joints.hpp"
-#include "kernels/contact_frame.hpp"
 #include "kernels/linear_contact.hpp"
+#include "kernels/pair_frame.hpp"
 #include "kernels/smooth_joint.hpp"
 
 namespace gf {
 
 inline constexpr std::array<std::string_view, 2> kContactLawNames = {"linear", "smooth_joint"};
 
-struct ContactFrame {
-  Vec3 normal;        // unit, from body 1 to body 2
-  double gap;         // g = d - (R1 + R2), m
-  Vec3 point;         // x_c
-  Vec3 d_delta;       // relative increment of body 2 w.r.t. body 1 at x_c, m
-  Vec3 d_shear;       // its part in the contact plane, m
-  double spin_angle;  // 0.5 dt (w1 + w2) . n, rad
-  Vec3 branch;        // x2 - x1, m
-};
-
-// Computes the force on body 2 for contact row c and updates the row's history columns.
-[[gnu::always_inline]] inline Vec3 apply_contact_law(ContactTable& C, size_t c, const ContactFrame& f,
+// Computes the force on body 2 for contact row c from its pair frame (pair_motion done) and
+// updates the row's history columns.
+[[gnu::always_inline]] inline Vec3 apply_contact_law(ContactTable& C, size_t c, const PairFrame& f,
                               const JointPlaneTable& joints) {
   switch (C.law[c]) {
     case ContactLaw::SmoothJoint: {
@@ -49,7 +40,8 @@ struct ContactFrame {
     }
     case ContactLaw::Linear:
     default: {
-      const Vec3 fs_old = rotate_into_plane(C.shear_force[c], C.normal[c], f.normal, f.spin_angle);
+      const Vec3 fs_old = rotate_into_plane(C.shear_force[c], C.normal[c], f.normal, f.spin_angle,
+                                            f.cos_spin, f.sin_spin);
       const LinearContactForce r = linear_contact_law(C.kn[c], C.ks[c], C.friction[c],
                                                       C.ref_gap[c] - f.gap, fs_old, f.d_shear);
       C.shear_force[c] = r.fs;

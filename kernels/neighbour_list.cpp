@@ -2,7 +2,8 @@
 // ball-wall candidates are rebuilt only when a ball may have closed the skin since the last
 // build: 2 max|dx_ball| > skin (ball-ball) or max|dx_ball| + max|dx_wall| > skin (ball-wall).
 // Contact history is carried over by a merge of the old and new (i, j)-sorted lists. After a
-// rebuild the force-store slots and the CSR incidence are laid out again and dt is re-estimated.
+// rebuild bonds are paired with their contact rows, the force-store slots and the CSR incidence
+// are laid out again and dt is re-estimated.
 #include <algorithm>
 #include <cmath>
 
@@ -138,6 +139,29 @@ void merge_wall_contacts(World& world, double skin) {
   world.wall_contacts = std::move(C);
 }
 
+// Each bond finds the contact row of its pair by binary search on the (i, j)-sorted rows. The
+// first bond of a pair shares that row's frame (kernels/pair_forces.cpp); a bond whose pair is
+// no candidate (stretched beyond the skin), or a second bond on one pair, is a lone bond.
+void pair_bonds_with_contacts(World& world) {
+  const auto& C = world.contacts;
+  const auto& B = world.bonds;
+  auto& N = world.neighbours;
+  std::vector<uint32_t> row(B.size());
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, B.size(), 4096), [&](const auto& range) {
+    for (size_t b = range.begin(); b != range.end(); ++b) {
+      const size_t c = lower_bound_pair(C, B.i[b], B.j[b]);
+      const bool found = c < C.size() && C.i[c] == B.i[b] && C.j[c] == B.j[b];
+      row[b] = found ? static_cast<uint32_t>(c) : kNoBond;
+    }
+  });
+  N.contact_bond.assign(C.size(), kNoBond);
+  N.lone_bonds.clear();
+  for (size_t b = 0; b < B.size(); ++b) {
+    if (row[b] != kNoBond && N.contact_bond[row[b]] == kNoBond) N.contact_bond[row[b]] = static_cast<uint32_t>(b);
+    else N.lone_bonds.push_back(static_cast<uint32_t>(b));
+  }
+}
+
 // Slots [contacts | bonds | wall contacts]; CSR rows list each particle's slots in ascending order.
 void layout_force_store(World& world) {
   auto& S = world.store;
@@ -203,6 +227,7 @@ bool update_neighbours(World& world) {
   find_candidate_pairs(world.particles.position, world.particles.radius, N.skin, pairs);
   merge_ball_contacts(world, pairs);
   merge_wall_contacts(world, N.skin);
+  pair_bonds_with_contacts(world);
   layout_force_store(world);
   N.position_at_build = world.particles.position;
   N.wall_point_at_build = world.walls.point;

@@ -10,8 +10,7 @@ void step(World& world) {
   if (world.clock.dt <= 0.0) update_neighbours(world);  // first step: dt from the estimate
   integrate(world);
   update_neighbours(world);
-  compute_contact_forces(world);
-  compute_bond_forces(world);
+  compute_pair_forces(world);
   record_cracks(world);
   compute_wall_forces(world);
   gather_forces(world);

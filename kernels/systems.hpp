@@ -16,11 +16,11 @@ void integrate(World& world);
 //    the force-store incidence and the timestep when any ball moved more than half the skin.
 //    Returns true if it rebuilt.
 bool update_neighbours(World& world);
-// 2. Ball-ball contact forces into the force store (law per contact, kernels/law_table.hpp).
-void compute_contact_forces(World& world);
-// 3. Parallel-bond forces and breakage; returns the number of bonds that broke this step.
-uint32_t compute_bond_forces(World& world);
-// 3b. Appends the bonds broken this step to the crack catalogue (ascending bond index).
+// 2. Ball-ball contact forces (law per contact, kernels/law_table.hpp) and parallel-bond forces
+//    and breakage into the force store, one work item per candidate pair (a bonded pair's frame
+//    is shared by its two laws); returns the number of bonds that broke this step.
+uint32_t compute_pair_forces(World& world);
+// 3. Appends the bonds broken this step to the crack catalogue (ascending bond index).
 void record_cracks(World& world);
 // 4. Ball-wall contact forces into the force store (same linear law as ball-ball).
 void compute_wall_forces(World& world);

@@ -1,0 +1,50 @@
+// crack_records.cpp: the crack catalogue. After the pair system, every bond that broke this step
+// (ascending bond index, so the catalogue does not depend on the thread count) is recorded with
+// its position, normal, size, mode, peak stresses, strength and strain energy at failure, then
+// its force and moments are zeroed (eq. 2.5).
+#include "kernels/parallel_bond.hpp"
+#include "kernels/systems.hpp"
+
+namespace gf {
+
+void record_cracks(World& world) {
+  if (world.bonds_broken_this_step == 0) return;
+  const auto& P = world.particles;
+  auto& B = world.bonds;
+  for (size_t b = 0; b < B.size(); ++b) {
+    if (B.broke_step[b] != world.clock.step || B.state[b] == BondState::Intact) continue;
+    if (B.state[b] == BondState::None) continue;
+    const uint32_t p1 = B.i[b], p2 = B.j[b];
+    const double A = B.area[b], I = B.inertia[b], J = B.polar[b];
+    const BondStresses s = bond_stresses(B.normal_force[b], B.shear_force[b], B.twist_moment[b],
+                                         B.bend_moment[b], B.radius[b], A, I, J, B.moment_factor[b]);
+    CrackRecord rec;
+    rec.step = world.clock.step;
+    rec.time = world.clock.time;
+    rec.bond = static_cast<uint32_t>(b);
+    rec.id1 = P.id[p1];
+    rec.id2 = P.id[p2];
+    const Vec3 n = B.normal[b];
+    const double dist = norm(P.position[p2] - P.position[p1]);
+    const double gap = dist - (P.radius[p1] + P.radius[p2]);
+    rec.position = P.position[p1] + (P.radius[p1] + 0.5 * gap) * n;
+    rec.normal = n;
+    rec.size = B.radius[b];
+    rec.mode = B.state[b];
+    rec.sigma = s.sigma;
+    rec.tau = s.tau;
+    rec.strength = rec.mode == BondState::Tensile
+                       ? B.tensile_strength[b]
+                       : bond_shear_strength(B.cohesion[b], B.friction_angle[b], s.sigma_axial,
+                                             B.tensile_strength[b]);
+    rec.energy = bond_strain_energy(B.normal_force[b], B.shear_force[b], B.twist_moment[b],
+                                    B.bend_moment[b], B.kn[b], B.ks[b], A, I, J);
+    world.cracks.push_back(rec);
+    B.normal_force[b] = 0.0;  // on break: F_bar = 0, M_bar = 0 (eq. 2.5)
+    B.shear_force[b] = Vec3{};
+    B.twist_moment[b] = 0.0;
+    B.bend_moment[b] = Vec3{};
+  }
+}
+
+}  // namespace gf

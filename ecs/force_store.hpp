@@ -4,7 +4,10 @@
 // is fixed by the data, not by the thread schedule, so forces are bitwise identical at any
 // thread count (performance.md section 3).
 //
-// Slot layout: [ball-ball contacts | bonds | ball-wall contacts].
+// Slot layout: [ball-ball pairs | lone bonds | ball-wall contacts]. A pair's slot (one per contact
+// row) holds the sum of its contact force and, if bonded, its bond's force and moments; a lone
+// bond (world.neighbours.lone_bonds[k]: its pair is no candidate contact) has slot
+// lone_bond_begin + k.
 #pragma once
 #include <cstdint>
 #include <vector>
@@ -19,7 +22,7 @@ struct ForceStore {
   std::vector<Vec3> torque2;   // (slots) torque on body 2 about its centre, N m
   std::vector<uint32_t> offset;    // (particles + 1) CSR row starts into entry
   std::vector<uint32_t> entry;     // (incidences) slot << 1 | side (0: body 1, 1: body 2)
-  size_t contact_begin = 0, bond_begin = 0, wall_begin = 0;
+  size_t pair_begin = 0, lone_bond_begin = 0, wall_begin = 0;
   size_t slots() const { return force.size(); }
 
   void set(size_t slot, const Vec3& f, const Vec3& t1, const Vec3& t2) {

@@ -162,15 +162,16 @@ void pair_bonds_with_contacts(World& world) {
   }
 }
 
-// Slots [contacts | bonds | wall contacts]; CSR rows list each particle's slots in ascending order.
+// Slots [pairs | lone bonds | wall contacts]; CSR rows list each particle's slots in ascending order.
 void layout_force_store(World& world) {
   auto& S = world.store;
   const auto& C = world.contacts;
   const auto& B = world.bonds;
   const auto& W = world.wall_contacts;
-  S.contact_begin = 0;
-  S.bond_begin = C.size();
-  S.wall_begin = C.size() + B.size();
+  const auto& lone = world.neighbours.lone_bonds;
+  S.pair_begin = 0;
+  S.lone_bond_begin = C.size();
+  S.wall_begin = C.size() + lone.size();
   const size_t slots = S.wall_begin + W.size();
   S.force.assign(slots, Vec3{});
   S.torque1.assign(slots, Vec3{});
@@ -178,7 +179,7 @@ void layout_force_store(World& world) {
   const size_t n = world.particles.size();
   S.offset.assign(n + 1, 0);
   for (size_t c = 0; c < C.size(); ++c) { ++S.offset[C.i[c] + 1]; ++S.offset[C.j[c] + 1]; }
-  for (size_t b = 0; b < B.size(); ++b) { ++S.offset[B.i[b] + 1]; ++S.offset[B.j[b] + 1]; }
+  for (uint32_t b : lone) { ++S.offset[B.i[b] + 1]; ++S.offset[B.j[b] + 1]; }
   for (size_t c = 0; c < W.size(); ++c) ++S.offset[W.ball[c] + 1];
   for (size_t p = 0; p < n; ++p) S.offset[p + 1] += S.offset[p];
   S.entry.assign(S.offset[n], 0);
@@ -186,8 +187,11 @@ void layout_force_store(World& world) {
   auto add = [&](uint32_t p, size_t slot, uint32_t side) {
     S.entry[fill[p]++] = static_cast<uint32_t>(slot << 1) | side;
   };
-  for (size_t c = 0; c < C.size(); ++c) { add(C.i[c], S.contact_begin + c, 0); add(C.j[c], S.contact_begin + c, 1); }
-  for (size_t b = 0; b < B.size(); ++b) { add(B.i[b], S.bond_begin + b, 0); add(B.j[b], S.bond_begin + b, 1); }
+  for (size_t c = 0; c < C.size(); ++c) { add(C.i[c], S.pair_begin + c, 0); add(C.j[c], S.pair_begin + c, 1); }
+  for (size_t k = 0; k < lone.size(); ++k) {
+    add(B.i[lone[k]], S.lone_bond_begin + k, 0);
+    add(B.j[lone[k]], S.lone_bond_begin + k, 1);
+  }
   for (size_t c = 0; c < W.size(); ++c) add(W.ball[c], S.wall_begin + c, 0);
 }
 

@@ -1,10 +1,11 @@
 // pair_forces.cpp: the ball-ball system. One work item per candidate pair (contact row): its
 // frame is built once, then its contact law (kernels/law_table.hpp) and, if the pair is bonded,
-// its parallel bond (kernels/bond_update.hpp) read it. Each writes the force on body 2 and the
-// torques on both bodies into its own slot (contact slot, bond slot), so the gather sees exactly
-// what separate contact and bond loops would write. Bonds whose pair is not a candidate contact
-// (stretched beyond the skin) follow in a second loop. A bond that breaks writes zero force from
-// this step on; its last forces stay in its row until record_cracks() has catalogued them.
+// its parallel bond (kernels/bond_update.hpp) read it. The pair writes one slot: the force on
+// body 2, F = F_contact + F_bond, and the torques T1 = -(xc - x1) x F - M_bond and
+// T2 = (xc - x2) x F + M_bond (both laws act at the same contact point). Bonds whose pair is not
+// a candidate contact (stretched beyond the skin) follow in a second loop, each in its own slot.
+// A bond that breaks writes zero force from this step on; its last forces stay in its row until
+// record_cracks() has catalogued them.
 #include <atomic>
 
 #include <tbb/parallel_for.h>
@@ -19,31 +20,33 @@ namespace {
 // A linear contact that is not touching (overlap g_r - g <= 0) carries no force and forgets its
 // shear history (eq. 1.2 step 3); only the normal is kept. This is exactly what the law returns
 // for it, written without the relative motion and the history rotation, which it does not use.
-inline void write_inactive_linear(ContactTable& C, ForceStore& S, size_t c, const Vec3& n) {
+inline void write_inactive_linear(ContactTable& C, size_t c, const Vec3& n) {
   C.shear_force[c] = Vec3{};
   C.normal[c] = n;
   C.normal_force[c] = 0.0;
-  S.clear(S.contact_begin + c);
 }
 
-// Bond row b of pair frame f (pair_motion done): its slot and, on a break, its state.
-// Returns 1 if it broke this step.
-[[gnu::always_inline]] inline uint32_t bond_item(World& world, size_t b, const PairFrame& f,
-                                                 uint32_t p1, uint32_t p2) {
+// Intact bond row b of pair frame f (pair_motion done): adds its force and moment on body 2 to
+// F and M, or, if it breaks now, sets its state and adds nothing. Returns 1 if it broke.
+[[gnu::always_inline]] inline uint32_t add_bond(World& world, size_t b, const PairFrame& f,
+                                                uint32_t p1, uint32_t p2, Vec3& F, Vec3& M) {
   auto& B = world.bonds;
-  auto& S = world.store;
-  const size_t slot = S.bond_begin + b;
   const BondLoad L = update_bond(B, b, f, world.particles.spin[p1], world.particles.spin[p2],
                                  world.clock.dt);
   if (L.mode != BondState::Intact) {
     B.state[b] = L.mode;
     B.broke_step[b] = world.clock.step;
-    S.clear(slot);
     return 1;
   }
-  S.set(slot, L.force, cross(f.point - f.x1, -L.force) - L.moment,  // T1 += -(xc - x1) x F - M
-        cross(f.point - f.x2, L.force) + L.moment);                 // T2 += (xc - x2) x F + M
+  F += L.force;
+  M += L.moment;
   return 0;
+}
+
+// Slot of a pair or lone bond: force F on body 2 and moment M on body 2, acting at x_c.
+inline void write_slot(ForceStore& S, size_t slot, const PairFrame& f, const Vec3& F, const Vec3& M) {
+  S.set(slot, F, cross(f.point - f.x1, -F) - M,  // T1 += -(xc - x1) x F - M
+        cross(f.point - f.x2, F) + M);            // T2 += (xc - x2) x F + M
 }
 
 }  // namespace
@@ -63,18 +66,18 @@ uint32_t compute_pair_forces(World& world) {
       const uint32_t a = C.i[c], b = C.j[c];
       const uint32_t bond = contact_bond[c];
       const bool bonded = bond != kNoBond && B.state[bond] == BondState::Intact;
-      if (bond != kNoBond && !bonded) S.clear(S.bond_begin + bond);  // broken: no force
       PairFrame f = pair_geometry(P, a, b);
       const bool touching = C.law[c] != ContactLaw::Linear || !(C.ref_gap[c] - f.gap <= 0.0);
-      if (!touching) write_inactive_linear(C, S, c, f.normal);  // eq. 1.2 step 3: Fn = Fs = 0
-      if (!touching && !bonded) continue;
-      pair_motion(P, a, b, dt, f);
-      if (touching) {
-        const Vec3 F = apply_contact_law(C, c, f, world.joints);
-        S.set(S.contact_begin + c, F, cross(f.point - f.x1, -F),  // T1 += -(xc - x1) x F
-              cross(f.point - f.x2, F));                          // T2 += (xc - x2) x F
+      if (!touching) write_inactive_linear(C, c, f.normal);  // eq. 1.2 step 3: Fn = Fs = 0
+      if (!touching && !bonded) {
+        S.clear(S.pair_begin + c);
+        continue;
       }
-      if (bonded) broken_here += bond_item(world, bond, f, a, b);
+      pair_motion(P, a, b, dt, f);
+      Vec3 F, M;
+      if (touching) F = apply_contact_law(C, c, f, world.joints);
+      if (bonded) broken_here += add_bond(world, bond, f, a, b, F, M);
+      write_slot(S, S.pair_begin + c, f, F, M);
     }
     if (broken_here) broken.fetch_add(broken_here, std::memory_order_relaxed);
   });
@@ -82,14 +85,17 @@ uint32_t compute_pair_forces(World& world) {
     uint32_t broken_here = 0;
     for (size_t k = range.begin(); k != range.end(); ++k) {
       const uint32_t bond = lone_bonds[k];
+      const size_t slot = S.lone_bond_begin + k;
       if (B.state[bond] != BondState::Intact) {
-        S.clear(S.bond_begin + bond);
+        S.clear(slot);
         continue;
       }
       const uint32_t a = B.i[bond], b = B.j[bond];
       PairFrame f = pair_geometry(P, a, b);
       pair_motion(P, a, b, dt, f);
-      broken_here += bond_item(world, bond, f, a, b);
+      Vec3 F, M;
+      broken_here += add_bond(world, bond, f, a, b, F, M);
+      write_slot(S, slot, f, F, M);
     }
     if (broken_here) broken.fetch_add(broken_here, std::memory_order_relaxed);
   });

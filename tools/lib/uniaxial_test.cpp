@@ -142,9 +142,11 @@ double slab_axial_stress(const World& world, double z1, double z2, double area) 
   };
   double sum = 0.0;
   const auto& C = world.contacts;
-  for (size_t c = 0; c < C.size(); ++c) sum += S.force[S.contact_begin + c].z * inside(C.i[c], C.j[c]);
+  for (size_t c = 0; c < C.size(); ++c) sum += S.force[S.pair_begin + c].z * inside(C.i[c], C.j[c]);
   const auto& B = world.bonds;
-  for (size_t b = 0; b < B.size(); ++b) sum += S.force[S.bond_begin + b].z * inside(B.i[b], B.j[b]);
+  const auto& lone = world.neighbours.lone_bonds;
+  for (size_t k = 0; k < lone.size(); ++k)
+    sum += S.force[S.lone_bond_begin + k].z * inside(B.i[lone[k]], B.j[lone[k]]);
   return sum / (area * (z2 - z1));
 }
 

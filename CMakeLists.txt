@@ -14,7 +14,10 @@ option(GRAINFRAC_NATIVE "Tune for the build machine (-march=native)" ON)
 option(GRAINFRAC_BENCH "Build the Google Benchmark kernels" ON)
 
 # Determinism contract: no FP contraction, no fast-math (see README "Determinism").
-add_compile_options(-Wall -Wextra -Werror=vla -ffp-contract=off -fno-fast-math)
+# -fno-math-errno changes no result (sqrt stays the correctly rounded instruction); it only drops
+# the errno-setting libm call that std::sqrt of a negative would make, whose call-clobbered
+# registers made the kernels spill every live value around each sqrt.
+add_compile_options(-Wall -Wextra -Werror=vla -ffp-contract=off -fno-fast-math -fno-math-errno)
 if(GRAINFRAC_NATIVE)
   add_compile_options(-march=native)
 endif()

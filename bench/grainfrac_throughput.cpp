@@ -68,8 +68,8 @@ size_t world_bytes(const gf::World& w) {
   s += bytes(W.ball) + bytes(W.wall) + bytes(W.kn) + bytes(W.ks) + bytes(W.friction) +
        bytes(W.ref_gap) + bytes(W.shear_force) + bytes(W.normal) + bytes(W.normal_force);
   const auto& B = w.bonds;
-  s += bytes(B.i) + bytes(B.j) + bytes(B.state) + bytes(B.radius) + bytes(B.area) +
-       bytes(B.inertia) + bytes(B.polar) + bytes(B.kn) + bytes(B.ks) + bytes(B.tensile_strength) +
+  s += bytes(B.i) + bytes(B.j) + bytes(B.state) + bytes(B.radius) + bytes(B.kn) + bytes(B.ks) +
+       bytes(B.tensile_strength) +
        bytes(B.cohesion) + bytes(B.friction_angle) + bytes(B.moment_factor) +
        bytes(B.normal_force) + bytes(B.shear_force) + bytes(B.twist_moment) +
        bytes(B.bend_moment) + bytes(B.normal) + bytes(B.broke_step);

@@ -16,10 +16,8 @@ enum class BondState : uint8_t { None = 0, Tensile = 1, Shear = 2, Intact = 3 };
 struct BondTable {
   std::vector<uint32_t> i, j;        // (n) dense particle indices, i < j
   std::vector<BondState> state;      // (n)
-  std::vector<double> radius;        // (n) bond radius R_bar = lambda min(R1,R2), m   (eq. 2.1)
-  std::vector<double> area;          // (n) A_bar = pi R_bar^2, m^2
-  std::vector<double> inertia;       // (n) I_bar = pi R_bar^4 / 4, m^4
-  std::vector<double> polar;         // (n) J_bar = pi R_bar^4 / 2, m^4
+  std::vector<double> radius;        // (n) bond radius R_bar = lambda min(R1,R2), m   (eq. 2.1);
+                                     //     A_bar, I_bar, J_bar follow from it (bond_section)
   std::vector<double> kn, ks;        // (n) bond normal / shear stiffness per area, Pa/m (eq. 2.2)
   std::vector<double> tensile_strength;  // (n) sigma_c, Pa
   std::vector<double> cohesion;          // (n) c_bar, Pa

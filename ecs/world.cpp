@@ -36,7 +36,7 @@ void for_each_wall_contact_column(WallContactTable& t, F&& f) {
 
 template <class F>
 void for_each_bond_column(BondTable& t, F&& f) {
-  f(t.i); f(t.j); f(t.state); f(t.radius); f(t.area); f(t.inertia); f(t.polar); f(t.kn);
+  f(t.i); f(t.j); f(t.state); f(t.radius); f(t.kn);
   f(t.ks); f(t.tensile_strength); f(t.cohesion); f(t.friction_angle); f(t.moment_factor);
   f(t.rest_length); f(t.normal_force); f(t.shear_force); f(t.twist_moment); f(t.bend_moment); f(t.normal); f(t.broke_step);
 }

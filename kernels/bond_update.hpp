@@ -24,7 +24,8 @@ struct BondLoad {
   const Vec3 dtheta = dt * (w2 - w1);             // relative rotation increment
   const double dtheta_t = dot(dtheta, n);         // twist
   const Vec3 dtheta_b = dtheta - dtheta_t * n;    // bend
-  const double A = B.area[b], I = B.inertia[b], J = B.polar[b];
+  const BondGeometry g = bond_section(B.radius[b]);
+  const double A = g.area, I = g.inertia, J = g.polar;
   const double kn = B.kn[b], ks = B.ks[b];
   // eq. 2.3 in total form for the normal part: F_n = kn A (L0 - d) equals the sum of the
   // increments -kn A d_delta_n but, unlike it, does not drift under rigid rotation (the
@@ -42,7 +43,7 @@ struct BondLoad {
   B.bend_moment[b] = mb;
   B.normal[b] = n;
   // eq. 2.4-2.5: peak stresses and failure
-  const BondStresses s = bond_stresses(fn, fs, mt, mb, B.radius[b], A, I, J, B.moment_factor[b]);
+  const BondStresses s = bond_stresses(fn, fs, mt, mb, g.radius, A, I, J, B.moment_factor[b]);
   const double tau_c = bond_shear_strength(B.cohesion[b], B.friction_angle[b], s.sigma_axial,
                                            B.tensile_strength[b]);
   return {fn * n + fs, mt * n + mb, bond_failure(s, B.tensile_strength[b], tau_c)};

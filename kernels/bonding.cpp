@@ -25,8 +25,7 @@ size_t install_bonds(World& world, double gap_tolerance) {
     const double kn = M.modulus / (R1 + R2);  // eq. 2.2: kn_bar = E_bar* / L
     B.i.push_back(a); B.j.push_back(b);
     B.state.push_back(BondState::Intact);
-    B.radius.push_back(g.radius); B.area.push_back(g.area);
-    B.inertia.push_back(g.inertia); B.polar.push_back(g.polar);
+    B.radius.push_back(g.radius);
     B.kn.push_back(kn);
     B.ks.push_back(M.stiffness_ratio > 0.0 ? kn / M.stiffness_ratio : 0.0);
     B.tensile_strength.push_back(M.tensile_strength);

@@ -15,7 +15,8 @@ void record_cracks(World& world) {
     if (B.broke_step[b] != world.clock.step || B.state[b] == BondState::Intact) continue;
     if (B.state[b] == BondState::None) continue;
     const uint32_t p1 = B.i[b], p2 = B.j[b];
-    const double A = B.area[b], I = B.inertia[b], J = B.polar[b];
+    const BondGeometry g = bond_section(B.radius[b]);
+    const double A = g.area, I = g.inertia, J = g.polar;
     const BondStresses s = bond_stresses(B.normal_force[b], B.shear_force[b], B.twist_moment[b],
                                          B.bend_moment[b], B.radius[b], A, I, J, B.moment_factor[b]);
     CrackRecord rec;

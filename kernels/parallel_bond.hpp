@@ -13,12 +13,17 @@ struct BondGeometry {
   double radius, area, inertia, polar;
 };
 
-// eq. 2.1: R_bar = lambda min(R1, R2); A = pi R^2; I = pi R^4 / 4; J = 2 I.
-inline BondGeometry bond_geometry(double multiplier, double r1, double r2) {
+// eq. 2.1: A = pi R^2; I = pi R^4 / 4; J = 2 I of a bond of radius R (the bond table stores R
+// only; the kernels derive the section from it).
+inline BondGeometry bond_section(double R) {
   const double pi = 3.14159265358979323846;
-  const double R = multiplier * std::min(r1, r2);
   const double I = pi * R * R * R * R / 4.0;
   return {R, pi * R * R, I, 2.0 * I};
+}
+
+// eq. 2.1: R_bar = lambda min(R1, R2) and its section.
+inline BondGeometry bond_geometry(double multiplier, double r1, double r2) {
+  return bond_section(multiplier * std::min(r1, r2));
 }
 
 struct BondStresses {

@@ -9,6 +9,7 @@
 #include <limits>
 #include <vector>
 
+#include "kernels/parallel_bond.hpp"
 #include "kernels/systems.hpp"
 
 namespace gf {
@@ -28,11 +29,12 @@ double estimate_timestep(const World& world) {
   const auto& B = world.bonds;
   for (size_t b = 0; b < B.size(); ++b) {
     if (B.state[b] != BondState::Intact) continue;
-    const double k = std::max(B.kn[b], B.ks[b]) * B.area[b];
-    const double krot = std::max(B.kn[b] * B.inertia[b], B.ks[b] * B.polar[b]);
+    const BondGeometry g = bond_section(B.radius[b]);
+    const double k = std::max(B.kn[b], B.ks[b]) * g.area;
+    const double krot = std::max(B.kn[b] * g.inertia, B.ks[b] * g.polar);
     for (uint32_t p : {B.i[b], B.j[b]}) {
       kt[p] += k;
-      kr[p] += krot + B.ks[b] * B.area[b] * P.radius[p] * P.radius[p];
+      kr[p] += krot + B.ks[b] * g.area * P.radius[p] * P.radius[p];
     }
   }
   const auto& W = world.wall_contacts;

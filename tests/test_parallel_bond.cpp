@@ -171,8 +171,9 @@ TEST_CASE("bond strain energy matches the elastic work", "[analytic][bond]") {
   test::run_steps(w, 20);
   const auto& B = w.bonds;
   const double dn = 1e-3 * kDt * 20;
+  const BondGeometry g = bond_section(B.radius[0]);
   const double e = bond_strain_energy(B.normal_force[0], B.shear_force[0], B.twist_moment[0],
-                                      B.bend_moment[0], B.kn[0], B.ks[0], B.area[0], B.inertia[0], B.polar[0]);
+                                      B.bend_moment[0], B.kn[0], B.ks[0], g.area, g.inertia, g.polar);
   // Squared stretch: twice the 1e-8 relative round-off of the stretch (see the tension test).
-  CHECK(e == Approx(0.5 * B.kn[0] * B.area[0] * dn * dn).epsilon(2e-8));
+  CHECK(e == Approx(0.5 * B.kn[0] * g.area * dn * dn).epsilon(2e-8));
 }

@@ -2,7 +2,8 @@
 // ball-wall candidates are rebuilt only when a ball may have closed the skin since the last
 // build: 2 max|dx_ball| > skin (ball-ball) or max|dx_ball| + max|dx_wall| > skin (ball-wall).
 // Contact history is carried over by a merge of the old and new (i, j)-sorted lists. After a
-// rebuild the force-store slots and the CSR incidence are laid out again and dt is re-estimated.
+// rebuild bonds are paired with their contact rows, the force-store slots and the CSR incidence
+// are laid out again and dt is re-estimated.
 #include <algorithm>
 #include <cmath>
 
@@ -138,15 +139,39 @@ void merge_wall_contacts(World& world, double skin) {
   world.wall_contacts = std::move(C);
 }
 
-// Slots [contacts | bonds | wall contacts]; CSR rows list each particle's slots in ascending order.
+// Each bond finds the contact row of its pair by binary search on the (i, j)-sorted rows. The
+// first bond of a pair shares that row's frame (kernels/pair_forces.cpp); a bond whose pair is
+// no candidate (stretched beyond the skin), or a second bond on one pair, is a lone bond.
+void pair_bonds_with_contacts(World& world) {
+  const auto& C = world.contacts;
+  const auto& B = world.bonds;
+  auto& N = world.neighbours;
+  std::vector<uint32_t> row(B.size());
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, B.size(), 4096), [&](const auto& range) {
+    for (size_t b = range.begin(); b != range.end(); ++b) {
+      const size_t c = lower_bound_pair(C, B.i[b], B.j[b]);
+      const bool found = c < C.size() && C.i[c] == B.i[b] && C.j[c] == B.j[b];
+      row[b] = found ? static_cast<uint32_t>(c) : kNoBond;
+    }
+  });
+  N.contact_bond.assign(C.size(), kNoBond);
+  N.lone_bonds.clear();
+  for (size_t b = 0; b < B.size(); ++b) {
+    if (row[b] != kNoBond && N.contact_bond[row[b]] == kNoBond) N.contact_bond[row[b]] = static_cast<uint32_t>(b);
+    else N.lone_bonds.push_back(static_cast<uint32_t>(b));
+  }
+}
+
+// Slots [pairs | lone bonds | wall contacts]; CSR rows list each particle's slots in ascending order.
 void layout_force_store(World& world) {
   auto& S = world.store;
   const auto& C = world.contacts;
   const auto& B = world.bonds;
   const auto& W = world.wall_contacts;
-  S.contact_begin = 0;
-  S.bond_begin = C.size();
-  S.wall_begin = C.size() + B.size();
+  const auto& lone = world.neighbours.lone_bonds;
+  S.pair_begin = 0;
+  S.lone_bond_begin = C.size();
+  S.wall_begin = C.size() + lone.size();
   const size_t slots = S.wall_begin + W.size();
   S.force.assign(slots, Vec3{});
   S.torque1.assign(slots, Vec3{});
@@ -154,7 +179,7 @@ void layout_force_store(World& world) {
   const size_t n = world.particles.size();
   S.offset.assign(n + 1, 0);
   for (size_t c = 0; c < C.size(); ++c) { ++S.offset[C.i[c] + 1]; ++S.offset[C.j[c] + 1]; }
-  for (size_t b = 0; b < B.size(); ++b) { ++S.offset[B.i[b] + 1]; ++S.offset[B.j[b] + 1]; }
+  for (uint32_t b : lone) { ++S.offset[B.i[b] + 1]; ++S.offset[B.j[b] + 1]; }
   for (size_t c = 0; c < W.size(); ++c) ++S.offset[W.ball[c] + 1];
   for (size_t p = 0; p < n; ++p) S.offset[p + 1] += S.offset[p];
   S.entry.assign(S.offset[n], 0);
@@ -162,8 +187,11 @@ void layout_force_store(World& world) {
   auto add = [&](uint32_t p, size_t slot, uint32_t side) {
     S.entry[fill[p]++] = static_cast<uint32_t>(slot << 1) | side;
   };
-  for (size_t c = 0; c < C.size(); ++c) { add(C.i[c], S.contact_begin + c, 0); add(C.j[c], S.contact_begin + c, 1); }
-  for (size_t b = 0; b < B.size(); ++b) { add(B.i[b], S.bond_begin + b, 0); add(B.j[b], S.bond_begin + b, 1); }
+  for (size_t c = 0; c < C.size(); ++c) { add(C.i[c], S.pair_begin + c, 0); add(C.j[c], S.pair_begin + c, 1); }
+  for (size_t k = 0; k < lone.size(); ++k) {
+    add(B.i[lone[k]], S.lone_bond_begin + k, 0);
+    add(B.j[lone[k]], S.lone_bond_begin + k, 1);
+  }
   for (size_t c = 0; c < W.size(); ++c) add(W.ball[c], S.wall_begin + c, 0);
 }
 
@@ -203,6 +231,7 @@ bool update_neighbours(World& world) {
   find_candidate_pairs(world.particles.position, world.particles.radius, N.skin, pairs);
   merge_ball_contacts(world, pairs);
   merge_wall_contacts(world, N.skin);
+  pair_bonds_with_contacts(world);
   layout_force_store(world);
   N.position_at_build = world.particles.position;
   N.wall_point_at_build = world.walls.point;

@@ -3,6 +3,8 @@
 // reported as such, with few runs).
 #include <catch2/catch.hpp>
 
+#include "scratch.hpp"
+
 #include <cmath>
 
 #include "tools/lib/calibration.hpp"
@@ -232,7 +234,7 @@ TEST_CASE("calibration targets: TOML, JSON and a measured data set give the same
 }
 
 TEST_CASE("calibration targets: bad files are rejected with file and key", "[unit][calibration]") {
-  const auto dir = std::filesystem::temp_directory_path() / "grainfrac_test_targets";
+  const auto dir = gf::test::scratch_root() / "grainfrac_test_targets";
   std::filesystem::create_directories(dir);
   const auto rejected = [&](const char* name, const char* text, const char* fragment) {
     std::ofstream(dir / name) << text;
@@ -255,7 +257,7 @@ TEST_CASE("calibration targets: bad files are rejected with file and key", "[uni
 }
 
 TEST_CASE("grainfrac calibrate: bad and impossible targets exit with code 2", "[unit][calibration][cli]") {
-  const auto dir = std::filesystem::temp_directory_path() / "grainfrac_test_calibrate_cli";
+  const auto dir = gf::test::scratch_root() / "grainfrac_test_calibrate_cli";
   std::filesystem::create_directories(dir);
   std::ofstream(dir / "negative.toml") << "[targets]\nmodulus_mpa = -585\npoisson = 0.18\npeak_mpa = 15\n";
   std::ofstream(dir / "typo.toml") << "[targets]\nmodulus_mpa = 585\npeak_mp = 15\n";

@@ -2,6 +2,8 @@
 // what it forbids with a message naming the file, the line or key, and what was expected.
 #include <catch2/catch.hpp>
 
+#include "scratch.hpp"
+
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -66,7 +68,7 @@ const char* kGoodCsv =
 struct DataSetDir {
   std::filesystem::path dir;
   explicit DataSetDir(const char* name, const std::string& toml, const std::string& csv = kGoodCsv)
-      : dir(std::filesystem::temp_directory_path() / name) {
+      : dir(gf::test::scratch_root() / name) {
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir);
     std::ofstream(dir / "dataset.toml") << toml;

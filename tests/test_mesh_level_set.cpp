@@ -4,6 +4,8 @@
 // files rejected with the file named (exit code 2 through the CLI), and genesis filling a mesh.
 #include <catch2/catch.hpp>
 
+#include "scratch.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -25,7 +27,7 @@ namespace fs = std::filesystem;
 namespace {
 
 fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / "grainfrac_test_mesh";
+  const fs::path dir = gf::test::scratch_root() / "grainfrac_test_mesh";
   fs::create_directories(dir);
   return dir / name;
 }

@@ -2,6 +2,8 @@
 // signature and a non-trivial size) in the folder.
 #include <catch2/catch.hpp>
 
+#include "scratch.hpp"
+
 #include <array>
 #include <cmath>
 #include <filesystem>
@@ -33,7 +35,7 @@ void check_files(const PlotFiles& f) {
 }
 
 std::filesystem::path fresh_dir(const char* name) {
-  const auto dir = std::filesystem::temp_directory_path() / name;
+  const auto dir = gf::test::scratch_root() / name;
   std::filesystem::remove_all(dir);
   return dir;
 }

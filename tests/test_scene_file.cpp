@@ -3,6 +3,8 @@
 // the message (file, line, key, what was expected) checked.
 #include <catch2/catch.hpp>
 
+#include "scratch.hpp"
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -18,7 +20,7 @@ namespace fs = std::filesystem;
 const fs::path kPaper = fs::path(GRAINFRAC_SOURCE_DIR) / "scenes/paper/intact.toml";
 
 fs::path scratch(const std::string& name, const std::string& text) {
-  const fs::path dir = fs::temp_directory_path() / "grainfrac_scene_tests";
+  const fs::path dir = gf::test::scratch_root() / "grainfrac_scene_tests";
   fs::create_directories(dir);
   const fs::path p = dir / name;
   std::ofstream(p) << text;

@@ -4,6 +4,8 @@
 // through `grainfrac study` (tables, figures, rerun skips everything).
 #include <catch2/catch.hpp>
 
+#include "scratch.hpp"
+
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
@@ -21,7 +23,7 @@ namespace {
 const fs::path kSource = GRAINFRAC_SOURCE_DIR;
 
 fs::path scratch_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / "grainfrac_test_study" / name;
+  const fs::path d = gf::test::scratch_root() / "grainfrac_test_study" / name;
   fs::remove_all(d);
   fs::create_directories(d);
   return d;

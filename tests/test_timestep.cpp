@@ -58,7 +58,7 @@ TEST_CASE("a frictionless pair integrated at the estimate stays bounded", "[anal
   w.particles.applied_force[1] = {-kn * delta0, 0, 0};
   w.particles.velocity[0] = {-v, 0, 0};
   w.particles.velocity[1] = {v, 0, 0};
-  compute_contact_forces(w);
+  compute_pair_forces(w);
   gather_forces(w);
   w.integration.fixed_dt = estimate_timestep(w);
   double first = 0.0, late = 0.0, lowest = 1.0;

@@ -3,6 +3,8 @@
 // slope from both, no tension without bonds, and density scaling leaving E and the peak alone.
 #include <catch2/catch.hpp>
 
+#include "scratch.hpp"
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -120,7 +122,7 @@ TEST_CASE("density scaling changes E and peak strength by less than 2 %", "[unia
 
 TEST_CASE("run_case on the lattice scene writes the run folder; E matches the closed form",
           "[uniaxial][run_case]") {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "grainfrac_run_case";
+  const std::filesystem::path dir = gf::test::scratch_root() / "grainfrac_run_case";
   std::filesystem::remove_all(dir);
   const gf::SceneDescription scene = gf::parse_scene_text(R"(name = "lattice"
 [grain]

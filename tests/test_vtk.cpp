@@ -2,6 +2,8 @@
 // the point/cell counts and every data array's length match the world that was written.
 #include <catch2/catch.hpp>
 
+#include "scratch.hpp"
+
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -92,7 +94,7 @@ TEST_CASE("VTK snapshot files parse back with the counts of the world", "[unit][
   cracks[1].mode = BondState::Shear;
   cracks[1].normal = {0, 0, 1};
 
-  const auto dir = std::filesystem::temp_directory_path() / "grainfrac_test_vtk";
+  const auto dir = gf::test::scratch_root() / "grainfrac_test_vtk";
   std::filesystem::remove_all(dir);
   const VtkSnapshotFiles f = write_vtk_snapshot(dir, "peak", world, cracks);
   CHECK(f.particles.filename() == "peak_particles.vtk");
@@ -124,7 +126,7 @@ TEST_CASE("VTK snapshot with no cracks is still a valid file", "[unit][vtk]") {
   BoxSpecimenSettings box;
   box.nx = 2; box.ny = 2; box.nz = 2;
   build_box_specimen(world, box);
-  const auto dir = std::filesystem::temp_directory_path() / "grainfrac_test_vtk_empty";
+  const auto dir = gf::test::scratch_root() / "grainfrac_test_vtk_empty";
   const VtkSnapshotFiles f = write_vtk_snapshot(dir, "start", world, {});
   const ParsedVtk c = parse_vtk(f.cracks);
   check_header(c);

@@ -200,6 +200,22 @@ TEST_CASE("shear cracks confined near the end faces are local shear", "[unit][me
   CHECK(m.middle_fraction < 0.01);
 }
 
+TEST_CASE("a flat band of shear cracks at a platen is local, however wide", "[unit][mechanism]") {
+  // crushing under the bottom platen: the band covers the whole section and, with a weaker
+  // inclined zone above it, puts more than 15 % of the cracks in the middle third
+  std::mt19937_64 rng(17);
+  std::vector<CrackRecord> cracks;
+  add_band(cracks, rng, {0.0, 0.0, 1.2e-3}, {0.0, 0.0, 1.0}, 800, 0.4);
+  add_band(cracks, rng, kCentre, {kInvSqrt2, 0.0, kInvSqrt2}, 400, 0.4);
+  const Mechanism m = classify_in_cylinder(cracks);
+  INFO(m.reason);
+  CHECK(m.plane.angle_to_axis_deg > 80.0);
+  CHECK(m.plane.dip_coverage >= 0.6);
+  CHECK(m.middle_fraction >= 0.15);
+  CHECK(m.name == "local_shear");
+  CHECK_THAT(m.reason, Catch::Contains("crushing at a platen"));
+}
+
 TEST_CASE("uniformly scattered cracks have no dominant surface", "[unit][mechanism]") {
   std::mt19937_64 rng(17);
   std::vector<CrackRecord> cracks;

@@ -40,10 +40,13 @@ Mechanism classify_mechanism(std::span<const CrackRecord> cracks,
                       "slab (need %.2f)", p.concentration, rules.min_concentration);
     return m;
   }
-  const bool global = p.dip_coverage >= rules.min_dip_coverage &&
-                      m.middle_fraction >= rules.min_middle_fraction;
-  const double band_tensile = p.band_cracks ? static_cast<double>(p.band_tensile) / static_cast<double>(p.band_cracks) : 0.0;
   const double theta = p.angle_to_axis_deg;
+  const double band_height = (dot(p.point, frame.axis) - frame.axial_min) / frame.height();
+  const bool end_crushing = theta > rules.horizontal_min_deg &&
+                            (band_height < 0.25 || band_height > 0.75);
+  const bool global = p.dip_coverage >= rules.min_dip_coverage &&
+                      m.middle_fraction >= rules.min_middle_fraction && !end_crushing;
+  const double band_tensile = p.band_cracks ? static_cast<double>(p.band_tensile) / static_cast<double>(p.band_cracks) : 0.0;
   std::string type;
   if (theta < rules.axial_max_deg)
     type = band_tensile >= 0.5 ? "tensile" : "shear";
@@ -57,6 +60,8 @@ Mechanism classify_mechanism(std::span<const CrackRecord> cracks,
   m.reason = extent + " " + type + ": plane at " + format("%.1f deg to the axis, %.0f %% tensile cracks in the band", theta, 100.0 * band_tensile) +
              format(", band covers %.0f %% of the section along its dip, %.0f %% of all cracks in the middle third",
                     100.0 * p.dip_coverage, 100.0 * m.middle_fraction);
+  if (end_crushing)
+    m.reason += format(", a flat band at %.0f %% of the height: crushing at a platen", 100.0 * band_height);
   return m;
 }
 

@@ -8,7 +8,9 @@
 //  3. extent: "global" when the band runs through the specimen, i.e. its cracks cover at least
 //     `min_dip_coverage` of the specimen's section along the dip direction AND the middle third
 //     of the height holds at least `min_middle_fraction` of all cracks (a through-going surface
-//     puts about a third of its cracks there); otherwise "local" (failure near the ends).
+//     puts about a third of its cracks there); otherwise "local" (failure near the ends). A flat
+//     plane (theta > horizontal_min_deg) whose band lies in an end quarter of the height is
+//     always "local": it is crushing at a platen, however much of the section it covers.
 //  4. type, from the angle theta between plane and loading axis and the band's crack modes:
 //       theta in [axial_max_deg, horizontal_min_deg]     -> shear (inclined sliding surface)
 //       theta < axial_max_deg (axial plane)              -> tensile if >= half of the band's

@@ -77,7 +77,7 @@ int calibrate_command(CalibrateOptions o) {
                 c.simulated.young * 1e-6, 100.0 * (c.simulated.young / targets.young - 1.0),
                 c.simulated.poisson, c.simulated.peak * 1e-6, 100.0 * (c.simulated.peak / targets.peak - 1.0));
     const auto print_spread = [&](const char* what, const SeedSpread& sp) {
-      std::printf("%s (%zu seeds, fresh genesis): E = %.2f +- %.2f MPa (%+.2f %%), nu = %.4f +- %.4f, "
+      std::printf("%s (%zu seeds, pinned packings): E = %.2f +- %.2f MPa (%+.2f %%), nu = %.4f +- %.4f, "
                   "peak = %.3f +- %.3f MPa (%+.2f %%)\n",
                   what, sp.runs.size(), sp.mean.young * 1e-6, sp.sd.young * 1e-6,
                   100.0 * (sp.mean.young / targets.young - 1.0), sp.mean.poisson, sp.sd.poisson,

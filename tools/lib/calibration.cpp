@@ -1,6 +1,8 @@
 // calibration.cpp: scaling step + Levenberg-Marquardt with Broyden updates (see the header).
 #include "tools/lib/calibration.hpp"
 
+#include <tbb/parallel_for.h>
+
 #include <Eigen/Dense>
 #include <algorithm>
 #include <array>
@@ -322,8 +324,8 @@ MicroParameters secant_correction(const MicroParameters& p, const MacroPropertie
 }
 
 SeedSpread seed_spread(const MacroModel& model, const MicroParameters& p, const std::vector<uint64_t>& seeds) {
-  std::vector<MacroProperties> runs;
-  for (uint64_t seed : seeds) runs.push_back(model(p, seed));
+  std::vector<MacroProperties> runs(seeds.size());  // independent runs, side by side
+  tbb::parallel_for(size_t{0}, seeds.size(), [&](size_t k) { runs[k] = model(p, seeds[k]); });
   return spread_of(seeds, std::move(runs));
 }
 

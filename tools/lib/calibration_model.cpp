@@ -1,4 +1,4 @@
-// calibration_model.cpp: the simulator as a MacroModel (packed once per seed, or run_case).
+// calibration_model.cpp: the simulator as a MacroModel (packed once per seed, parameters re-assigned).
 #include "tools/lib/calibration_model.hpp"
 
 #include <algorithm>
@@ -10,7 +10,6 @@
 #include "kernels/systems.hpp"
 #include "scenes/specimen_builder.hpp"
 #include "tools/lib/elastic_fit.hpp"
-#include "tools/lib/run_case.hpp"
 #include "tools/lib/uniaxial_test.hpp"
 
 namespace gf {
@@ -77,24 +76,23 @@ void assign_micro_parameters(World& w, const MicroParameters& from, const MicroP
 }
 
 MacroModel packed_simulator_model(const SceneDescription& scene) {
-  struct Packed { World world; Specimen specimen; };
-  auto cache = std::make_shared<std::map<uint64_t, std::shared_ptr<const Packed>>>();
+  struct Packed { std::once_flag built; World world; Specimen specimen; };
+  auto cache = std::make_shared<std::map<uint64_t, std::shared_ptr<Packed>>>();
   auto lock = std::make_shared<std::mutex>();
   const MicroParameters packed_with = micro_parameters_of(scene.materials);
   return [scene, cache, lock, packed_with](const MicroParameters& p, uint64_t seed) {
-    std::shared_ptr<const Packed> base;
+    std::shared_ptr<Packed> base;
     {
       std::lock_guard<std::mutex> guard(*lock);
       auto& slot = (*cache)[seed];
-      if (!slot) {
-        auto fresh = std::make_shared<Packed>();
-        SceneDescription s = scene;
-        s.packing.seed = seed;
-        fresh->specimen = build_specimen(fresh->world, s);
-        slot = fresh;
-      }
+      if (!slot) slot = std::make_shared<Packed>();
       base = slot;
     }
+    std::call_once(base->built, [&] {  // seeds pack concurrently, each once
+      SceneDescription s = scene;
+      s.packing.seed = seed;
+      base->specimen = build_specimen(base->world, s);
+    });
     World w = base->world;
     assign_micro_parameters(w, packed_with, p);
     UniaxialSettings test;  // as run_case sets it
@@ -107,16 +105,6 @@ MacroModel packed_simulator_model(const SceneDescription& scene) {
     const UniaxialResult r = run_uniaxial(w, test);
     const ElasticFit fit = fit_elastic(r.history);
     return MacroProperties{fit.young, fit.poisson, r.peak_stress};
-  };
-}
-
-MacroModel simulator_model(const SceneDescription& scene) {
-  return [scene](const MicroParameters& p, uint64_t seed) {
-    RunCaseOptions o;
-    o.progress = false;
-    o.write_files = false;
-    const CaseResult r = run_case(scene_with(scene, p, seed), o);
-    return MacroProperties{r.young, r.poisson, r.peak_stress};
   };
 }
 

@@ -1,7 +1,7 @@
 // calibration_model.hpp: the simulator as a calibration model (MacroModel: micro-parameters and
 // packing seed -> E, nu, peak), and the smaller specimen of the first calibration stage.
 //
-// Two models:
+// The model:
 //  * packed_simulator_model: packs once per seed (build_specimen with the scene as given) and,
 //    for every evaluation, assigns the micro-parameters to a copy of that specimen before the
 //    compression test (PFC calibration practice). Genesis itself depends on the contact
@@ -10,8 +10,8 @@
 //    1225 bonds, peak 42.1 vs 37.9 MPa, 300 balls): a packing lottery no least-squares method
 //    can converge through. With the packing fixed the model is a smooth function of the
 //    parameters, apart from the discreteness of bond breaks.
-//  * simulator_model: run_case on the scene with the parameters (a fresh genesis): what
-//    `grainfrac run calibrated.toml` gives; used for the seed-to-seed check.
+//    Seeds pack concurrently, each once. With pinned packing contacts (genesis.hpp) these are
+//    the specimens `grainfrac run` builds for the same scene and seed.
 #pragma once
 #include "ecs/world.hpp"
 #include "scenes/scene.hpp"
@@ -35,6 +35,5 @@ SceneDescription scaled_specimen(SceneDescription scene, double factor);
 void assign_micro_parameters(World& world, const MicroParameters& from, const MicroParameters& to);
 
 MacroModel packed_simulator_model(const SceneDescription& scene);
-MacroModel simulator_model(const SceneDescription& scene);
 
 }  // namespace gf

@@ -64,7 +64,6 @@ StagedCalibration run_staged_calibration(const SceneDescription& given, const Ca
   scene.packing.modulus = packed_with.modulus;
   scene.packing.stiffness_ratio = packed_with.stiffness_ratio;
   const auto make_model = o.make_model ? o.make_model : packed_simulator_model;
-  const auto make_check_model = o.make_check_model ? o.make_check_model : simulator_model;
   StagedCalibration c;
   c.targets = targets;
   c.start = c.params = micro_parameters_of(scene.materials);
@@ -100,7 +99,7 @@ StagedCalibration run_staged_calibration(const SceneDescription& given, const Ca
     if (c.stages.back().status != CalibrationStatus::Unreachable && !c.stages.back().iterations.empty()) {
       std::vector<uint64_t> seeds;
       for (int k = 0; k < o.seeds; ++k) seeds.push_back(seed + static_cast<uint64_t>(k));
-      const MacroModel check = make_check_model(scene);
+      const MacroModel check = o.make_check_model ? o.make_check_model(scene) : full;
       c.spread = seed_spread(check, c.params, seeds);
       c.mean_within_tolerance = worst_over_tolerance(c.spread.mean, targets, o) <= 1.0;
       if (o.mean_correction && !c.mean_within_tolerance) {

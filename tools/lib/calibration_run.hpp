@@ -2,12 +2,12 @@
 // smaller specimen (geometry scaled, ball radii kept: few balls, fast runs) with half the final
 // tolerances; then the full specimen, started from those parameters with the secant Jacobian
 // of the first stage (usually one to three runs); then the seed-to-seed spread of the result
-// on the full specimen over several packing seeds. The stages pack once per seed and re-assign
-// the parameters (packed_simulator_model); the spread runs the calibrated scene as `grainfrac
-// run` would, with a fresh genesis per seed (simulator_model), so it is what a user gets. The
-// packing contacts (packing.modulus_mpa, packing.stiffness_ratio) are pinned to the given
-// scene's in every run and in the calibrated scene, so a fresh genesis packs as the search
-// did. If the seed mean misses a tolerance, one secant step on the mean (the exact scalings
+// on the full specimen over several packing seeds, run side by side. The stages pack once per
+// seed and re-assign the parameters (packed_simulator_model); the spread uses the full stage's
+// packings. The packing contacts (packing.modulus_mpa, packing.stiffness_ratio) are pinned to
+// the given scene's in every run and in the calibrated scene, so these are the specimens
+// `grainfrac run calibrated.toml` builds for those seeds (to 1e-6 Rmin, test_genesis.cpp): the
+// spread is what a user gets. If the seed mean misses a tolerance, one secant step on the mean (the exact scalings
 // E ~ moduli, peak ~ strengths dominate it) corrects the parameters and the spread is run
 // again (kept only if the mean got closer).
 #pragma once
@@ -34,7 +34,7 @@ struct StagedCalibrationOptions {
   double peak_tolerance = 0.01;
   std::function<void(const CalibrationIteration&)> on_iteration;
   // build the model of a scene for the stages and for the spread; defaults:
-  // packed_simulator_model and simulator_model (calibration_model.hpp)
+  // packed_simulator_model, and for the spread the full stage's model (its packings)
   std::function<MacroModel(const SceneDescription&)> make_model, make_check_model;
 };
 

@@ -3,6 +3,7 @@
 #include "scenes/scene_file.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -95,8 +96,8 @@ std::string format_number(double si, double unit) {
   double v = si / unit;
   for (int k = 0; k < 8 && v * unit != si; ++k) v = std::nextafter(v, (v * unit < si) ? 1e300 : -1e300);
   char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  std::string s(buf);
+  const auto end = std::to_chars(buf, buf + sizeof buf, v).ptr;  // shortest text that parses to v
+  std::string s(buf, end);
   if (s.find_first_of(".eEn") == std::string::npos) s += ".0";
   return s;
 }

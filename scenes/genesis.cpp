@@ -23,10 +23,10 @@ constexpr uint64_t kCheckEvery = 50;         // steps between equilibrium checks
 constexpr int kFloaterRounds = 5;
 constexpr double kFloaterGrowth = 1.02;      // per round
 constexpr uint64_t kRelaxSteps = 200;
-constexpr int kStressIterations = 12;        // Newton steps on the isotropic stress, at most
+constexpr int kStressIterations = 12;        // radius changes to install sigma0, at most
 constexpr double kStressTolerance = 0.1;     // |p / sigma0 - 1| accepted
-constexpr double kMaxScaleShrink = 0.05;     // per step, on ln(radius scale)
-constexpr double kMaxScaleGrowth = 0.01;
+constexpr double kMaxScaleShrink = 0.05;     // largest change of ln(radius scale) per step,
+constexpr double kMaxScaleGrowth = 0.01;     // down and up
 
 // Uniform double in [0, 1) from 53 random bits (bitwise the same with any standard library).
 double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }

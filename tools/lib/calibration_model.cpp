@@ -14,12 +14,6 @@
 
 namespace gf {
 
-SceneDescription scene_with(SceneDescription scene, const MicroParameters& p, uint64_t seed) {
-  apply_micro_parameters(p, scene.materials);
-  scene.packing.seed = seed;
-  return scene;
-}
-
 SceneDescription scaled_specimen(SceneDescription scene, double factor) {
   GrainSpec& g = scene.grain;
   g.height *= factor;

@@ -19,9 +19,6 @@
 
 namespace gf {
 
-// `scene` with the micro-parameters applied and the packing seed set.
-SceneDescription scene_with(SceneDescription scene, const MicroParameters& p, uint64_t seed);
-
 // The scene with its grain geometry (height, side, radius, box edges, holes) scaled by
 // `factor` and the ball radii kept: a specimen with factor^3 as many balls, same packing
 // statistics. Lattice specimens scale their ball counts instead. Joints are not scaled (the

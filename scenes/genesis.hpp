@@ -34,7 +34,8 @@ struct GenesisReport {
   double residual_stress = 0.0;   // mean platen stress after relief and relaxation, Pa
   double unbalanced_ratio = 0.0;  // at the end of settling
   uint64_t settle_steps = 0, steps = 0;
-  bool settled = false;         // ratio reached the threshold within max_settle_steps
+  bool settled = false;         // the last settling reached equilibrium_ratio
+  std::string settle_end;       // how the last settling ended: "threshold", "stalled", "step cap"
 };
 
 // Stage name and fraction done of that stage.

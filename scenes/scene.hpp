@@ -37,6 +37,8 @@ struct PackingSpec {
   double bond_gap = 1e-6;           // bond pairs with gap <= bond_gap * mean radius (P&C 2004)
   double equilibrium_ratio = 1e-3;  // settle until mean unbalanced / mean contact force < this
   uint64_t max_settle_steps = 20000;  // cap on the settling cycles
+  uint64_t settle_stall_steps = 2000;  // settling also ends when the ratio sets no new low for
+                                       // this many steps (0: never)
   uint32_t min_contacts = 3;        // floaters have fewer contacts than this
   double isotropic_stress = 0.0;    // Pa; > 0: radii scaled to this vessel stress before bonding
   // Linear contacts of the packing (ball-ball and ball-vessel, frictionless), so that a packing

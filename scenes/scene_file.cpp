@@ -243,6 +243,7 @@ const std::vector<Section>& scene_schema() {
       number<S>("bond_gap_ratio", 1.0, Rule::NonNegative, [](S& d) -> double& { return d.packing.bond_gap; }),
       number<S>("equilibrium_ratio", 1.0, Rule::OpenUnit, [](S& d) -> double& { return d.packing.equilibrium_ratio; }),
       count<S, uint64_t>("max_settle_steps", 0, [](S& d) -> uint64_t& { return d.packing.max_settle_steps; }),
+      count<S, uint64_t>("settle_stall_steps", 0, [](S& d) -> uint64_t& { return d.packing.settle_stall_steps; }),
       count<S, uint32_t>("min_contacts", 0, [](S& d) -> uint32_t& { return d.packing.min_contacts; }),
       number<S>("modulus_mpa", kMpa, Rule::NonNegative, [](S& d) -> double& { return d.packing.modulus; }),
       number<S>("stiffness_ratio", 1.0, Rule::NonNegative, [](S& d) -> double& { return d.packing.stiffness_ratio; }),

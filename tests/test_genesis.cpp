@@ -126,3 +126,28 @@ TEST_CASE("a packing pinned to its own contacts does not depend on the micro-par
   gf::run_genesis(c, shape, pack, other);
   CHECK((c.particles.size() != a.particles.size() || largest_shift(c, a) > 0.1 * pack.radius_min));
 }
+
+TEST_CASE("settling ends at the threshold, at a stall of the ratio, or at the step cap", "[genesis]") {
+  // An unreachable threshold: the ratio's floor (rounding, creep) lies above 1e-14. With the stall
+  // rule the settling stops once the ratio has set no new low for settle_stall_steps, long before
+  // the cap; without it, it runs to the cap. A reachable threshold ends at the threshold.
+  const gf::GrainShape shape = gf::make_grain_shape(small_hex());
+  gf::PackingSpec pack;
+  pack.seed = 7;
+  pack.equilibrium_ratio = 1e-14;
+  pack.max_settle_steps = 30000;
+  pack.settle_stall_steps = 1000;
+  gf::World w;
+  const gf::GenesisReport stalled = gf::run_genesis(w, shape, pack, gf::Materials{});
+  CHECK(stalled.settle_end == "stalled");
+  CHECK_FALSE(stalled.settled);
+  CHECK(stalled.settle_steps < pack.max_settle_steps);
+  pack.settle_stall_steps = 0;
+  const gf::GenesisReport capped = gf::run_genesis(w, shape, pack, gf::Materials{});
+  CHECK(capped.settle_end == "step cap");
+  CHECK(capped.settle_steps == pack.max_settle_steps);
+  pack.equilibrium_ratio = 1e-3;
+  const gf::GenesisReport settled = gf::run_genesis(w, shape, pack, gf::Materials{});
+  CHECK(settled.settle_end == "threshold");
+  CHECK(settled.settled);
+}

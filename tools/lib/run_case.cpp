@@ -58,7 +58,7 @@ nlohmann::json summary_json(const SceneDescription& scene, const Specimen& sp, c
                    {"installed_stress_Pa", g.installed_stress},
                    {"radius_scale", g.radius_scale},
                    {"residual_stress_Pa", g.residual_stress},
-                   {"unbalanced_ratio", g.unbalanced_ratio}, {"settled", g.settled},
+                   {"unbalanced_ratio", g.unbalanced_ratio}, {"settled", g.settled}, {"settle_end", g.settle_end},
                    {"genesis_steps", g.steps}};
   if (sp.analytic_young > 0.0) j["specimen"]["analytic_young_modulus_Pa"] = sp.analytic_young;
   nlohmann::json joints = nlohmann::json::array();

@@ -21,15 +21,27 @@ void build_box_specimen(World& world, const BoxSpecimenSettings& s) {
   install_bonds(world, 1e-6 * R);
 }
 
-double box_specimen_modulus(const BoxSpecimenSettings& s) {
+namespace {
+
+// Axial stiffness of one bonded contact of the lattice, kn + kn_bar A, N/m.
+double bonded_pair_stiffness(const BoxSpecimenSettings& s) {
   const double R = s.radius;
   const auto& m = s.materials;
-  const double kn = deformability_kn(m.contact.modulus, R, 2.0 * R);
   const BondGeometry g = bond_geometry(m.bond.radius_multiplier, R, R);
-  const double kb = m.bond.modulus / (2.0 * R) * g.area;
-  const double kw = deformability_kn(m.wall.modulus, R, R);
-  const double compliance = (s.nz - 1) / (kn + kb) + 2.0 / kw;
+  return deformability_kn(m.contact.modulus, R, 2.0 * R) + m.bond.modulus / (2.0 * R) * g.area;
+}
+
+}  // namespace
+
+double box_specimen_modulus(const BoxSpecimenSettings& s) {
+  const double R = s.radius;
+  const double kw = deformability_kn(s.materials.wall.modulus, R, R);
+  const double compliance = (s.nz - 1) / bonded_pair_stiffness(s) + 2.0 / kw;
   return (s.nz / (2.0 * R)) / compliance;
+}
+
+double box_specimen_gauge_modulus(const BoxSpecimenSettings& s) {
+  return bonded_pair_stiffness(s) / (2.0 * s.radius);
 }
 
 }  // namespace gf

@@ -24,4 +24,8 @@ void build_box_specimen(World& world, const BoxSpecimenSettings& s);
 // series, so E = (nz / 2R) / ((nz - 1) / (kn + kn_bar A) + 2 / kn_w).
 double box_specimen_modulus(const BoxSpecimenSettings& s);
 
+// Closed-form modulus from the gauge strain of the middle third: the bonded contacts alone, one
+// per 2R of height and (2R)^2 of section, E_g = (kn + kn_bar A) / 2R.
+double box_specimen_gauge_modulus(const BoxSpecimenSettings& s);
+
 }  // namespace gf

@@ -25,6 +25,7 @@ Specimen build_lattice(World& world, const SceneDescription& scene) {
   sp.area = (d * s.nx) * (d * s.ny);
   sp.volume = sp.area * d * s.nz;
   sp.analytic_young = box_specimen_modulus(s);
+  sp.analytic_young_gauge = box_specimen_gauge_modulus(s);
   sp.genesis.balls = sp.genesis.balls_placed = world.particles.size();
   sp.genesis.bonds = world.bonds.size();
   sp.genesis.bonds_per_ball = 2.0 * static_cast<double>(sp.genesis.bonds) / sp.genesis.balls;

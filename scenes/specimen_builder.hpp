@@ -17,6 +17,7 @@ struct Specimen {
   double area = 0.0;            // cross-section of the solid normal to the axis, m^2
   double volume = 0.0;          // solid volume, m^3
   double analytic_young = 0.0;  // closed-form modulus (lattice only), Pa
+  double analytic_young_gauge = 0.0;  // the same, gauge strain of the middle third (lattice only)
   GenesisReport genesis;        // genesis figures (counts only for a lattice)
   std::vector<JointActivation> joints;
 };

@@ -151,6 +151,12 @@ plots = false
   // Columns of bonded contacts in series with two platen contacts (box_specimen.hpp): the fit
   // over 20-50 % of the (elastic) maximum sees the same linear spring chain; 1 % covers inertia.
   CHECK(r.young == Approx(j["specimen"]["analytic_young_modulus_Pa"].get<double>()).epsilon(0.01));
+  // The gauge strain of the middle third sees the bonded contacts alone (no platen contacts),
+  // a stiffer closed form: the two must differ by more than the 1 % tolerance.
+  const double gauge = j["specimen"]["analytic_young_modulus_gauge_Pa"].get<double>();
+  CHECK(gauge > 1.05 * r.young);
+  CHECK(r.young_gauge == Approx(gauge).epsilon(0.01));
+  CHECK(j["results"]["young_modulus_gauge_Pa"].get<double>() == r.young_gauge);
   CHECK(r.balls == 96);
   const gf::SceneDescription back = gf::load_scene_file(dir / "scene.toml");
   CHECK(gf::write_scene(back) == gf::write_scene(scene));

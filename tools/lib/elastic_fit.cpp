@@ -30,13 +30,14 @@ ElasticFit fit_elastic(const std::vector<HistoryRow>& history, double lo, double
   size_t peak_row = 0;
   for (size_t k = 0; k < history.size(); ++k)
     if (history[k].axial_stress > peak) { peak = history[k].axial_stress; peak_row = k; }
-  std::vector<double> ea, s, el;
+  std::vector<double> ea, s, el, eg;
   for (size_t k = 0; k <= peak_row && k < history.size(); ++k) {
     const double sig = history[k].axial_stress;
     if (sig < lo * peak || sig > hi * peak) continue;
     ea.push_back(history[k].axial_strain);
     s.push_back(sig);
     el.push_back(history[k].lateral_strain);
+    eg.push_back(history[k].gauge_strain);
   }
   fit.points = ea.size();
   if (fit.points < 3) return fit;
@@ -44,6 +45,8 @@ ElasticFit fit_elastic(const std::vector<HistoryRow>& history, double lo, double
   fit.young = e.slope;
   fit.r2 = e.r2;
   fit.poisson = least_squares(ea, el).slope;  // eps_l expansion positive, eps_a compression positive
+  fit.young_gauge = least_squares(eg, s).slope;
+  fit.poisson_gauge = least_squares(eg, el).slope;
   return fit;
 }
 

@@ -21,11 +21,11 @@ std::ofstream open_for_writing(const std::filesystem::path& file) {
 void write_history_csv(const std::filesystem::path& file, const std::vector<HistoryRow>& rows) {
   auto out = open_for_writing(file);
   out << "step,time_s,axial_strain,axial_stress_Pa,lateral_strain,top_force_N,bottom_force_N,"
-         "tensile_breaks,shear_breaks\n";
+         "tensile_breaks,shear_breaks,gauge_axial_strain\n";
   for (const auto& r : rows)
     out << r.step << ',' << r.time << ',' << r.axial_strain << ',' << r.axial_stress << ','
         << r.lateral_strain << ',' << r.top_force << ',' << r.bottom_force << ','
-        << r.tensile_breaks << ',' << r.shear_breaks << '\n';
+        << r.tensile_breaks << ',' << r.shear_breaks << ',' << r.gauge_strain << '\n';
 }
 
 void write_cracks_csv(const std::filesystem::path& file, const std::vector<CrackRecord>& cracks) {

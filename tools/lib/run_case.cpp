@@ -61,6 +61,8 @@ nlohmann::json summary_json(const SceneDescription& scene, const Specimen& sp, c
                    {"unbalanced_ratio", g.unbalanced_ratio}, {"settled", g.settled}, {"settle_end", g.settle_end},
                    {"genesis_steps", g.steps}};
   if (sp.analytic_young > 0.0) j["specimen"]["analytic_young_modulus_Pa"] = sp.analytic_young;
+  if (sp.analytic_young_gauge > 0.0)
+    j["specimen"]["analytic_young_modulus_gauge_Pa"] = sp.analytic_young_gauge;
   nlohmann::json joints = nlohmann::json::array();
   for (size_t k = 0; k < sp.joints.size(); ++k)
     joints.push_back({{"name", scene.joints[k].name}, {"crossing_bonds", sp.joints[k].crossing},
@@ -70,9 +72,12 @@ nlohmann::json summary_json(const SceneDescription& scene, const Specimen& sp, c
                {"initial_height_m", r.initial_height}, {"stop_reason", r.stop_reason},
                {"steps", world.clock.step}, {"dt_s", world.clock.dt},
                {"density_scaling", test.density_scaling},
-               {"lateral_strain", "mean (r - r0)/r0 of the outer-quarter ring, middle third"}};
+               {"lateral_strain", "mean (r - r0)/r0 of the outer-quarter ring, middle third"},
+               {"axial_strain", "platen separation"},
+               {"gauge_axial_strain", "least-squares -du/dz0 over the balls of the middle third"}};
   j["results"] = {{"young_modulus_Pa", c.young}, {"poisson_ratio", c.poisson},
                   {"young_fit_r2", c.fit_r2},
+                  {"young_modulus_gauge_Pa", c.young_gauge}, {"poisson_ratio_gauge", c.poisson_gauge},
                   {"fit_window", "least squares, 20-50 % of peak, pre-peak"},
                   {"peak_stress_Pa", c.peak_stress}, {"strain_at_peak", c.strain_at_peak},
                   {"tensile_breaks", c.tensile_breaks}, {"shear_breaks", c.shear_breaks},
@@ -151,6 +156,8 @@ CaseResult run_case(const SceneDescription& scene, const RunCaseOptions& o) {
   const ElasticFit fit = fit_elastic(r.history);
   c.young = fit.young;
   c.poisson = fit.poisson;
+  c.young_gauge = fit.young_gauge;
+  c.poisson_gauge = fit.poisson_gauge;
   c.fit_r2 = fit.r2;
   c.peak_stress = r.peak_stress;
   c.strain_at_peak = r.strain_at_peak;

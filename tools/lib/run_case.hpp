@@ -27,6 +27,7 @@ struct CaseResult {
   uint64_t seed = 0;
   double young = 0.0;            // Pa, least squares 20-50 % of peak, pre-peak
   double poisson = 0.0;          // same window, -d eps_l / d eps_a
+  double young_gauge = 0.0, poisson_gauge = 0.0;  // the same against the gauge strain
   double fit_r2 = 0.0;
   double peak_stress = 0.0;      // Pa
   double strain_at_peak = 0.0;

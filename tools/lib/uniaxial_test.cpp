@@ -50,6 +50,36 @@ struct LateralBand {
   }
 };
 
+// Gauge axial strain over the middle third (see the header).
+struct AxialGauge {
+  std::vector<uint32_t> balls;
+  std::vector<double> z0;
+  double z0_mean = 0.0, z0_spread = 0.0;  // mean z0 and sum (z0 - mean)^2
+
+  void init(const World& w, double zlo, double zhi) {
+    const double h = zhi - zlo;
+    for (size_t p = 0; p < w.particles.size(); ++p) {
+      const double z = w.particles.position[p].z;
+      if (z < zlo + h / 3.0 || z > zhi - h / 3.0) continue;
+      balls.push_back(static_cast<uint32_t>(p));
+      z0.push_back(z);
+      z0_mean += z;
+    }
+    z0_mean /= std::max<size_t>(1, z0.size());
+    for (double z : z0) z0_spread += (z - z0_mean) * (z - z0_mean);
+  }
+  double strain(const World& w) const {
+    if (z0_spread <= 0.0) return 0.0;
+    double u_mean = 0.0;
+    for (size_t k = 0; k < balls.size(); ++k) u_mean += w.particles.position[balls[k]].z - z0[k];
+    u_mean /= static_cast<double>(balls.size());
+    double s = 0.0;
+    for (size_t k = 0; k < balls.size(); ++k)
+      s += (z0[k] - z0_mean) * (w.particles.position[balls[k]].z - z0[k] - u_mean);
+    return -s / z0_spread;
+  }
+};
+
 }  // namespace
 
 UniaxialResult run_uniaxial(World& world, const UniaxialSettings& s, const ProgressFn& progress) {
@@ -78,6 +108,8 @@ UniaxialResult run_uniaxial(World& world, const UniaxialSettings& s, const Progr
   W.velocity[bottom] = s.platen_speed * W.normal[bottom];
   LateralBand band;
   band.init(world, dot(W.point[bottom], axis), dot(W.point[top], axis));
+  AxialGauge gauge;
+  gauge.init(world, dot(W.point[bottom], axis), dot(W.point[top], axis));
 
   uint64_t tensile = 0, shear = 0;
   size_t cracks_seen = world.cracks.size();
@@ -92,6 +124,7 @@ UniaxialResult run_uniaxial(World& world, const UniaxialSettings& s, const Progr
     row.bottom_force = -dot(W.force[bottom], W.normal[bottom]);
     row.axial_stress = 0.5 * (row.top_force + row.bottom_force) / out.area;
     row.lateral_strain = band.strain(world);
+    row.gauge_strain = gauge.strain(world);
     row.tensile_breaks = tensile;
     row.shear_breaks = shear;
     return row;

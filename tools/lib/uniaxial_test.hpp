@@ -5,6 +5,11 @@
 // Lateral strain (bpm-physics.md 4.3 (a), pitfall 13): the mean of (r - r0)/r0 over every ball of
 // the middle third of the height whose initial distance r0 from the axis is in the outer quarter
 // (r0 >= 0.75 of the largest): a full ring, so flats and corners of a hexagon are both counted.
+// Gauge axial strain (a strain gauge or LVDT on the specimen's middle, clear of the platen
+// contacts and the looser ball layers at the ends): over the balls of the middle third of the
+// height, minus the least-squares slope of the axial displacement u against the initial height
+// z0, eps_g = -sum (z0 - mean z0)(u - mean u) / sum (z0 - mean z0)^2 (compression positive;
+// exact for an affine field).
 // Density scaling multiplies every inertial mass and moment by a factor f (>= 1), so dt grows by
 // sqrt(f); quasi-statically this is the same as loading sqrt(f) times faster at the real mass.
 #pragma once
@@ -30,6 +35,7 @@ struct UniaxialSettings {
 struct HistoryRow {
   uint64_t step = 0;
   double time = 0.0, axial_strain = 0.0, axial_stress = 0.0, lateral_strain = 0.0;
+  double gauge_strain = 0.0;  // axial strain of the middle third from the balls (see above)
   double top_force = 0.0, bottom_force = 0.0;
   uint64_t tensile_breaks = 0, shear_breaks = 0;  // cumulative
 };

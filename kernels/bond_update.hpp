@@ -32,11 +32,10 @@ struct BondLoad {
   // half-step velocity against full-step positions opens a spinning bond by w^2 dt^2 d / 2
   // per step). Shear and moments are incremental in the rotated contact plane.
   const double fn = kn * A * (B.rest_length[b] - f.dist);
-  const Vec3 fs = rotate_into_plane(B.shear_force[b], B.normal[b], n, f.spin_angle, f.cos_spin,
-                                    f.sin_spin) - ks * A * f.d_shear;
+  const PlaneTurn turn = plane_turn(B.normal[b], n);  // shared by the shear force and the moment
+  const Vec3 fs = rotate_into_plane(B.shear_force[b], turn, n, f.spin) - ks * A * f.d_shear;
   const double mt = B.twist_moment[b] - ks * J * dtheta_t;
-  const Vec3 mb = rotate_into_plane(B.bend_moment[b], B.normal[b], n, f.spin_angle, f.cos_spin,
-                                    f.sin_spin) - kn * I * dtheta_b;
+  const Vec3 mb = rotate_into_plane(B.bend_moment[b], turn, n, f.spin) - kn * I * dtheta_b;
   B.normal_force[b] = fn;
   B.shear_force[b] = fs;
   B.twist_moment[b] = mt;

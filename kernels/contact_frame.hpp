@@ -9,25 +9,45 @@
 
 namespace gf {
 
-// Rotates a vector carried with the contact plane from normal n_old to normal n_new by the
-// minimal rotation (exact Rodrigues form, no division by |n_old x n_new|), then about n_new by
-// the mean spin angle, and removes any component along n_new (pitfall 3).
-// The spin rotation is given by its angle's cosine and sine, so that a kernel rotating several
-// vectors by the same angle evaluates them once; spin_angle only tells whether it is zero.
-inline Vec3 rotate_into_plane(const Vec3& v, const Vec3& n_old, const Vec3& n_new,
-                              double spin_angle, double cs, double sn) {
-  const Vec3 k = cross(n_old, n_new);
+// The minimal rotation taking the unit normal n_old to n_new (exact Rodrigues form, no division
+// by |n_old x n_new|): k = n_old x n_new, c = n_old . n_new and 1 / (1 + c), evaluated once for
+// every vector a pair rotates. A normal that turned by more than 120 degrees (a reversed or
+// unset history) is not rotated: k = 0, c = 1 make the rotation the identity.
+struct PlaneTurn {
+  Vec3 k;
+  double c, inv_1pc;
+};
+
+inline PlaneTurn plane_turn(const Vec3& n_old, const Vec3& n_new) {
   const double c = dot(n_old, n_new);
-  Vec3 r = v;
-  if (c > -0.5) r = c * v + cross(k, v) + (dot(k, v) / (1.0 + c)) * k;
-  if (spin_angle != 0.0) r = cs * r + sn * cross(n_new, r) + ((1.0 - cs) * dot(n_new, r)) * n_new;
-  return r - dot(r, n_new) * n_new;
+  if (!(c > -0.5)) return {Vec3{}, 1.0, 0.5};
+  return {cross(n_old, n_new), c, 1.0 / (1.0 + c)};
 }
 
-inline Vec3 rotate_into_plane(const Vec3& v, const Vec3& n_old, const Vec3& n_new,
-                              double spin_angle) {
-  if (spin_angle == 0.0) return rotate_into_plane(v, n_old, n_new, 0.0, 1.0, 0.0);
-  return rotate_into_plane(v, n_old, n_new, spin_angle, std::cos(spin_angle), std::sin(spin_angle));
+// Cosine and sine of the mean spin angle a = 0.5 dt (w1 + w2) . n of one step (~1e-6 rad).
+// For |a| <= 2^-8 the Taylor polynomials sin a = a - a^3/6 + a^5/120, cos a = 1 - a^2/2 + a^4/24
+// are used: their series alternate with decreasing terms, so each errs by less than its first
+// omitted term, |a|^7/5040 <= 2^-60 |a| and a^6/720 <= 2^-57, below an eighth of half an ulp of
+// the result (half an ulp is at least 2^-54 of it); std::cos and std::sin above the bound.
+// At a = 0 they give exactly 1 and 0.
+struct SpinTurn {
+  double cs, sn;
+};
+
+inline SpinTurn spin_turn(double a) {
+  if (!(std::fabs(a) <= 0x1p-8)) return {std::cos(a), std::sin(a)};
+  const double a2 = a * a;
+  return {1.0 + a2 * (-0.5 + a2 * (1.0 / 24.0)),
+          a + a * (a2 * (-1.0 / 6.0 + a2 * (1.0 / 120.0)))};
+}
+
+// Rotates a vector carried with the contact plane by the minimal rotation t from n_old to n_new,
+// removes its component along n_new (pitfall 3) and turns it about n_new by the spin s.
+inline Vec3 rotate_into_plane(const Vec3& v, const PlaneTurn& t, const Vec3& n_new,
+                              const SpinTurn& s) {
+  const Vec3 r = t.c * v + cross(t.k, v) + (dot(t.k, v) * t.inv_1pc) * t.k;
+  const Vec3 r_t = r - dot(r, n_new) * n_new;
+  return s.cs * r_t + s.sn * cross(n_new, r_t);
 }
 
 // Relative translational increment of body 2 w.r.t. body 1 at x_c over dt:

@@ -40,8 +40,8 @@ inline constexpr std::array<std::string_view, 2> kContactLawNames = {"linear", "
     }
     case ContactLaw::Linear:
     default: {
-      const Vec3 fs_old = rotate_into_plane(C.shear_force[c], C.normal[c], f.normal, f.spin_angle,
-                                            f.cos_spin, f.sin_spin);
+      const Vec3 fs_old =
+          rotate_into_plane(C.shear_force[c], plane_turn(C.normal[c], f.normal), f.normal, f.spin);
       const LinearContactForce r = linear_contact_law(C.kn[c], C.ks[c], C.friction[c],
                                                       C.ref_gap[c] - f.gap, fs_old, f.d_shear);
       C.shear_force[c] = r.fs;

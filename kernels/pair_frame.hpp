@@ -3,7 +3,6 @@
 // bond both read it, so the pair's geometry is evaluated once per step, not once per law.
 // Conventions (bpm-physics.md section 0): n points from body 1 (row a) to body 2 (row b).
 #pragma once
-#include <cmath>
 #include <cstdint>
 
 #include "ecs/particles.hpp"
@@ -21,8 +20,8 @@ struct PairFrame {
   // relative motion (pair_motion):
   Vec3 d_delta;       // relative increment of body 2 w.r.t. body 1 at x_c, m
   Vec3 d_shear;       // its part in the contact plane, m
-  double spin_angle;  // 0.5 dt (w1 + w2) . n, rad
-  double cos_spin, sin_spin;  // its cosine and sine, evaluated once for every rotated vector
+  SpinTurn spin;      // cosine and sine of the mean spin angle 0.5 dt (w1 + w2) . n, evaluated
+                      // once for every rotated vector
 };
 
 // Centres, normal, gap and contact point x_c = x1 + (R1 + g/2) n.
@@ -44,9 +43,7 @@ inline void pair_motion(const ParticleTable& P, uint32_t a, uint32_t b, double d
   const Vec3 w1 = P.spin[a], w2 = P.spin[b];
   f.d_delta = relative_displacement(P.velocity[a], w1, f.x1, P.velocity[b], w2, f.x2, f.point, dt);
   f.d_shear = f.d_delta - dot(f.d_delta, f.normal) * f.normal;
-  f.spin_angle = 0.5 * dt * dot(w1 + w2, f.normal);
-  f.cos_spin = f.spin_angle != 0.0 ? std::cos(f.spin_angle) : 1.0;
-  f.sin_spin = f.spin_angle != 0.0 ? std::sin(f.spin_angle) : 0.0;
+  f.spin = spin_turn(0.5 * dt * dot(w1 + w2, f.normal));
 }
 
 }  // namespace gf

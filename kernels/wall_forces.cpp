@@ -30,7 +30,8 @@ void compute_wall_forces(World& world) {
                                             xc, xc, dt);
       const Vec3 dds = dd - dot(dd, n) * n;
       const double spin = 0.5 * dt * dot(P.spin[a], n);
-      const Vec3 fs_old = rotate_into_plane(C.shear_force[c], C.normal[c], n, spin);
+      const Vec3 fs_old =
+          rotate_into_plane(C.shear_force[c], plane_turn(C.normal[c], n), n, spin_turn(spin));
       const LinearContactForce f =
           linear_contact_law(C.kn[c], C.ks[c], C.friction[c], C.ref_gap[c] - gap, fs_old, dds);
       C.shear_force[c] = f.fs;

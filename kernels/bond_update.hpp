@@ -42,7 +42,7 @@ struct BondLoad {
   B.bend_moment[b] = mb;
   B.normal[b] = n;
   // eq. 2.4-2.5: peak stresses and failure
-  const BondStresses s = bond_stresses(fn, fs, mt, mb, g.radius, A, I, J, B.moment_factor[b]);
+  const BondStresses s = bond_stresses(fn, fs, mt, mb, g, B.moment_factor[b]);
   const double tau_c = bond_shear_strength(B.cohesion[b], B.friction_angle[b], s.sigma_axial,
                                            B.tensile_strength[b]);
   return {fn * n + fs, mt * n + mb, bond_failure(s, B.tensile_strength[b], tau_c)};

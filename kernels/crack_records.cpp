@@ -18,7 +18,7 @@ void record_cracks(World& world) {
     const BondGeometry g = bond_section(B.radius[b]);
     const double A = g.area, I = g.inertia, J = g.polar;
     const BondStresses s = bond_stresses(B.normal_force[b], B.shear_force[b], B.twist_moment[b],
-                                         B.bend_moment[b], B.radius[b], A, I, J, B.moment_factor[b]);
+                                         B.bend_moment[b], g, B.moment_factor[b]);
     CrackRecord rec;
     rec.step = world.clock.step;
     rec.time = world.clock.time;

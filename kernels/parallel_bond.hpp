@@ -32,10 +32,15 @@ struct BondStresses {
   double sigma_axial;  // -Fn / A, the axial part used by the shear envelope (eq. 2.5)
 };
 
+// sigma = -Fn/A + beta |Mb| R/I, tau = |Fs|/A + beta |Mt| R/J of a section g (eq. 2.1), with
+// one division: q = 1/(A R), so 1/A = q R, R/I = 4 q (I = A R^2/4) and R/J = 2 q (J = 2 I).
 inline BondStresses bond_stresses(double fn, const Vec3& fs, double mt, const Vec3& mb,
-                                  double R, double A, double I, double J, double beta) {
-  const double axial = -fn / A;
-  return {axial + beta * norm(mb) * R / I, norm(fs) / A + beta * std::fabs(mt) * R / J, axial};
+                                  const BondGeometry& g, double beta) {
+  const double q = 1.0 / (g.area * g.radius);
+  const double inv_area = q * g.radius;
+  const double axial = -fn * inv_area;
+  return {axial + beta * norm(mb) * (4.0 * q), norm(fs) * inv_area + beta * std::fabs(mt) * (2.0 * q),
+          axial};
 }
 
 // eq. 2.5: tau_c = c - sigma_F tan(phi), with sigma_F capped at sigma_c on the tension side.

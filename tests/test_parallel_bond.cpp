@@ -154,8 +154,8 @@ TEST_CASE("moment factor enters only the stress check", "[unit][bond]") {
   // eq. 2.4 / pitfall 8: beta scales the moment term of sigma and tau, not the moment.
   const BondGeometry g = bond_geometry(1.0, kR, kR);
   const Vec3 mb{0, 0, 1e-5};
-  const BondStresses full = bond_stresses(0.0, {}, 0.0, mb, g.radius, g.area, g.inertia, g.polar, 1.0);
-  const BondStresses half = bond_stresses(0.0, {}, 0.0, mb, g.radius, g.area, g.inertia, g.polar, 0.5);
+  const BondStresses full = bond_stresses(0.0, {}, 0.0, mb, g, 1.0);
+  const BondStresses half = bond_stresses(0.0, {}, 0.0, mb, g, 0.5);
   CHECK(half.sigma == Approx(0.5 * full.sigma));
   CHECK(full.sigma == Approx(1e-5 * g.radius / g.inertia));
   // Shear envelope: compression raises it, tension side capped at sigma_c (eq. 2.5).

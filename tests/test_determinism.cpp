@@ -3,39 +3,14 @@
 // interaction and gathered per particle in a fixed order, so no sum depends on the schedule.
 #include <catch2/catch.hpp>
 #include <cstring>
-#include <random>
 
 #include <tbb/task_arena.h>
 
-#include "kernels/bonding.hpp"
 #include "worlds.hpp"
 
 using namespace gf;
 
 namespace {
-
-// A jittered, polydisperse bonded block crushed fast between platens with weak bonds, so that
-// contacts form, slide and bonds break in both modes within a few thousand steps.
-World crushed_block() {
-  World w;
-  w.materials.bond.tensile_strength = 2e6;
-  w.materials.bond.cohesion = 2e6;
-  std::mt19937_64 rng(7);
-  auto unit = [&] { return static_cast<double>(rng() >> 11) * 0x1.0p-53; };
-  const double R = 0.25e-3, d = 2 * R;
-  const int n = 9;
-  for (int k = 0; k < 2 * n; ++k)
-    for (int j = 0; j < n; ++j)
-      for (int i = 0; i < n; ++i)
-        w.add_particle({R + d * i + 0.05 * R * unit(), R + d * j + 0.05 * R * unit(), R + d * k},
-                       R * (0.9 + 0.1 * unit()));
-  w.add_wall("bottom", WallKind::Platen, {0, 0, 0}, {0, 0, 1}, 0.0);
-  w.add_wall("top", WallKind::Platen, {0, 0, d * 2 * n}, {0, 0, -1}, 0.0);
-  install_bonds(w, 0.3 * R);
-  w.walls.velocity[0] = {0, 0, 0.5};
-  w.walls.velocity[1] = {0, 0, -0.5};
-  return w;
-}
 
 template <class T>
 void hash_bytes(uint64_t& h, const std::vector<T>& v) {
@@ -44,7 +19,7 @@ void hash_bytes(uint64_t& h, const std::vector<T>& v) {
 }
 
 uint64_t run_and_hash(int threads, size_t& cracks) {
-  World w = crushed_block();
+  World w = test::crushed_block();
   tbb::task_arena arena(threads);
   arena.execute([&] { test::run_steps(w, 3000); });
   uint64_t h = 1469598103934665603ull;

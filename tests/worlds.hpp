@@ -1,8 +1,11 @@
-// worlds.hpp: small worlds shared by the verification tests (two balls, ball and wall, chains).
+// worlds.hpp: small worlds shared by the verification tests (two balls, ball and wall, chains,
+// a crushed bonded block).
 #pragma once
 #include <cstdint>
+#include <random>
 
 #include "ecs/world.hpp"
+#include "kernels/bonding.hpp"
 #include "kernels/systems.hpp"
 
 namespace gf::test {
@@ -39,6 +42,29 @@ inline World bonded_pair(double radius, const BondMaterial& bond) {
   w.add_particle({2 * radius, 0, 0}, radius);
   w.particles.flags[0] |= kParticleFixed;
   w.particles.flags[1] |= kParticleFixed;
+  return w;
+}
+
+// A jittered, polydisperse bonded block crushed fast between platens with weak bonds, so that
+// contacts form, slide and bonds break in both modes within a few thousand steps.
+inline World crushed_block() {
+  World w;
+  w.materials.bond.tensile_strength = 2e6;
+  w.materials.bond.cohesion = 2e6;
+  std::mt19937_64 rng(7);
+  auto unit = [&] { return static_cast<double>(rng() >> 11) * 0x1.0p-53; };
+  const double R = 0.25e-3, d = 2 * R;
+  const int n = 9;
+  for (int k = 0; k < 2 * n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i)
+        w.add_particle({R + d * i + 0.05 * R * unit(), R + d * j + 0.05 * R * unit(), R + d * k},
+                       R * (0.9 + 0.1 * unit()));
+  w.add_wall("bottom", WallKind::Platen, {0, 0, 0}, {0, 0, 1}, 0.0);
+  w.add_wall("top", WallKind::Platen, {0, 0, d * 2 * n}, {0, 0, -1}, 0.0);
+  install_bonds(w, 0.3 * R);
+  w.walls.velocity[0] = {0, 0, 0.5};
+  w.walls.velocity[1] = {0, 0, -0.5};
   return w;
 }
 

@@ -1,0 +1,73 @@
+// pair_row.hpp: the scalar ball-ball pair kernel for one candidate pair (contact row): its frame
+// is built once, then its contact law (kernels/law_table.hpp) and, if the pair is bonded, its
+// parallel bond (kernels/bond_update.hpp) read it. The pair writes one slot: the force on body 2,
+// F = F_contact + F_bond, and the torques T1 = -(xc - x1) x F - M_bond and
+// T2 = (xc - x2) x F + M_bond (both laws act at the same contact point). Used by the pair system
+// (kernels/pair_forces.cpp) for every row the 8-lane kernel (kernels/pair_lanes.hpp) does not take.
+#pragma once
+#include <cstdint>
+
+#include "ecs/world.hpp"
+#include "kernels/bond_update.hpp"
+#include "kernels/law_table.hpp"
+
+namespace gf {
+
+// A linear contact that is not touching (overlap g_r - g <= 0) carries no force and forgets its
+// shear history (eq. 1.2 step 3); only the normal is kept. This is exactly what the law returns
+// for it, written without the relative motion and the history rotation, which it does not use.
+inline void write_inactive_linear(ContactTable& C, size_t c, const Vec3& n) {
+  C.shear_force[c] = Vec3{};
+  C.normal[c] = n;
+  C.normal_force[c] = 0.0;
+}
+
+// Intact bond row b of pair frame f (pair_motion done): adds its force and moment on body 2 to
+// F and M, or, if it breaks now, sets its state and adds nothing. Returns 1 if it broke.
+[[gnu::always_inline]] inline uint32_t add_bond(World& world, size_t b, const PairFrame& f,
+                                                uint32_t p1, uint32_t p2, Vec3& F, Vec3& M) {
+  auto& B = world.bonds;
+  const BondLoad L = update_bond(B, b, f, world.particles.spin[p1], world.particles.spin[p2],
+                                 world.clock.dt);
+  if (L.mode != BondState::Intact) {
+    B.state[b] = L.mode;
+    B.broke_step[b] = world.clock.step;
+    return 1;
+  }
+  F += L.force;
+  M += L.moment;
+  return 0;
+}
+
+// Slot of a pair or lone bond: force F on body 2 and moment M on body 2, acting at x_c.
+inline void write_slot(ForceStore& S, size_t slot, const PairFrame& f, const Vec3& F, const Vec3& M) {
+  S.set(slot, F, cross(f.point - f.x1, -F) - M,  // T1 += -(xc - x1) x F - M
+        cross(f.point - f.x2, F) + M);            // T2 += (xc - x2) x F + M
+}
+
+// Contact row c; returns 1 if its bond broke this step.
+[[gnu::always_inline]] inline uint32_t pair_row(World& world, size_t c) {
+  const auto& P = world.particles;
+  auto& C = world.contacts;
+  const auto& B = world.bonds;
+  auto& S = world.store;
+  const uint32_t a = C.i[c], b = C.j[c];
+  const uint32_t bond = world.neighbours.contact_bond[c];
+  const bool bonded = bond != kNoBond && B.state[bond] == BondState::Intact;
+  PairFrame f = pair_geometry(P, a, b);
+  const bool touching = C.law[c] != ContactLaw::Linear || !(C.ref_gap[c] - f.gap <= 0.0);
+  if (!touching) write_inactive_linear(C, c, f.normal);  // eq. 1.2 step 3: Fn = Fs = 0
+  if (!touching && !bonded) {
+    S.clear(S.pair_begin + c);
+    return 0;
+  }
+  pair_motion(P, a, b, world.clock.dt, f);
+  Vec3 F, M;
+  uint32_t broke = 0;
+  if (touching) F = apply_contact_law(C, c, f, world.joints);
+  if (bonded) broke = add_bond(world, bond, f, a, b, F, M);
+  write_slot(S, S.pair_begin + c, f, F, M);
+  return broke;
+}
+
+}  // namespace gf

@@ -232,33 +232,43 @@ inline bool pair_block(World& world, size_t c0, uint32_t& broken) {
   bool any_bond = false;
   for (size_t l = 0; l < kWidth; ++l) any_bond |= bonded[l] != 0;
   if (any_bond) {
+    // Bonds are paired with their rows in row order, so a block's bonds are usually the rows
+    // b0 .. b0+7 of the bond table: then plain loads and stores instead of gathers and scatters.
+    bool run = true;
+    for (size_t l = 0; l < kWidth; ++l) run &= bonded[l] && bond.r[l] == bond.r[0] + l;
+    const size_t b0 = bond.r[0];
+    auto get = [&](const auto& col) { return run ? load_rows(col, b0) : gather(col, bond); };
+    auto put = [&](auto& col, const auto& v) {
+      if (run) store_rows(col, b0, v);
+      else scatter(col, bond, v, bonded);
+    };
     const V3 dtheta = dt * (w2 - w1);
     const Dv dtheta_t = dot(dtheta, n);
     const V3 dtheta_b = dtheta - dtheta_t * n;
     const double pi = 3.14159265358979323846;
-    const Dv R = gather(B.radius, bond);
+    const Dv R = get(B.radius);
     const Dv I = pi * R * R * R * R / 4.0, A = pi * R * R, J = 2.0 * I;
-    const Dv kn = gather(B.kn, bond), ks = gather(B.ks, bond);
-    const Dv fn = kn * A * (gather(B.rest_length, bond) - dist);
-    const V3 n_old = gather(B.normal, bond);
-    const V3 fs = rotate(gather(B.shear_force, bond), n_old) - (ks * A) * d_shear;
-    const Dv mt = gather(B.twist_moment, bond) - ks * J * dtheta_t;
-    const V3 mb = rotate(gather(B.bend_moment, bond), n_old) - (kn * I) * dtheta_b;
-    scatter(B.normal_force, bond, fn, bonded);
-    scatter(B.shear_force, bond, fs, bonded);
-    scatter(B.twist_moment, bond, mt, bonded);
-    scatter(B.bend_moment, bond, mb, bonded);
-    scatter(B.normal, bond, n, bonded);
+    const Dv kn = get(B.kn), ks = get(B.ks);
+    const Dv fn = kn * A * (get(B.rest_length) - dist);
+    const V3 n_old = get(B.normal);
+    const V3 fs = rotate(get(B.shear_force), n_old) - (ks * A) * d_shear;
+    const Dv mt = get(B.twist_moment) - ks * J * dtheta_t;
+    const V3 mb = rotate(get(B.bend_moment), n_old) - (kn * I) * dtheta_b;
+    put(B.normal_force, fn);
+    put(B.shear_force, fs);
+    put(B.twist_moment, mt);
+    put(B.bend_moment, mb);
+    put(B.normal, n);
     const Dv q = 1.0 / (A * R);
     const Dv inv_area = q * R;
     const Dv axial = -fn * inv_area;
-    const Dv beta = gather(B.moment_factor, bond);
+    const Dv beta = get(B.moment_factor);
     const Dv sigma = axial + beta * sqrt(dot(mb, mb)) * (4.0 * q);
     const Dv abs_mt = mt < 0.0 ? -mt : mt;
     const Dv tau = sqrt(dot(fs, fs)) * inv_area + beta * abs_mt * (2.0 * q);
-    const Dv sigma_c = gather(B.tensile_strength, bond);
-    const Dv tan_phi = gather(B.friction_angle, bond);  // +-0 (checked by the caller)
-    const Dv tau_c = gather(B.cohesion, bond) - (sigma_c < axial ? sigma_c : axial) * tan_phi;
+    const Dv sigma_c = get(B.tensile_strength);
+    const Dv tan_phi = get(B.friction_angle);  // +-0 (checked by the caller)
+    const Dv tau_c = get(B.cohesion) - (sigma_c < axial ? sigma_c : axial) * tan_phi;
     const Mv tensile = sigma >= sigma_c, shear = tau >= tau_c;
     const Mv intact = bonded & ~tensile & ~shear;
     for (size_t l = 0; l < kWidth; ++l) {

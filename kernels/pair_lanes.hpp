@@ -19,6 +19,14 @@
 namespace gf::lanes {
 
 inline constexpr size_t kWidth = 8;
+// The pair system uses the lanes only where the vectors are AVX-512 registers: lowered to SSE2
+// (a build without -march=native), a block costs more instructions than 8 scalar rows (948
+// against 783 per row, callgrind on yade-sorted). The lanes stay callable (and tested) there.
+#if defined(__AVX512F__)
+inline constexpr bool kUsed = true;
+#else
+inline constexpr bool kUsed = false;
+#endif
 using Dv = double __attribute__((vector_size(64)));
 using Mv = int64_t __attribute__((vector_size(64)));  // comparison result: -1 true, 0 false
 

@@ -23,12 +23,12 @@ namespace {
 
 // Hand counts of the two laws as separate kernels (the pair kernel, kernels/pair_forces.cpp,
 // shares a bonded pair's geometry between them, so they overstate it a little): flops
-// count +, -, * and comparisons as one; sqrt, div and sincos are listed apart (each is one
-// instruction or call of ~15-40 cycles). Bytes: per-item columns read + written, the three
+// count +, -, * and comparisons as one; sqrt and div are listed apart (each one instruction of
+// ~15-25 cycles; the spin's sine and cosine are a polynomial, counted in the flops). Bytes: per-item columns read + written, the three
 // force-store slots (72 B), and the particle data (x, v, w, R: 80 B per ball) amortised over
 // the items that share a ball in a sorted packing (~10 per ball).
-constexpr double kContactFlops = 210, kContactBytes = 89 + 56 + 72 + 16;    // + sqrt, 2 div, sincos
-constexpr double kBondFlops = 340, kBondBytes = 8 + 1 + 80 + 88 + 88 + 72 + 17;  // + 3 sqrt, 5 div, sincos
+constexpr double kContactFlops = 208, kContactBytes = 89 + 56 + 72 + 16;    // + sqrt, 2 div
+constexpr double kBondFlops = 313, kBondBytes = 8 + 1 + 80 + 88 + 88 + 72 + 17;  // + 3 sqrt, 3 div
 constexpr double kGatherFlops = 6, kGatherBytes = 4 + 48;  // per incidence: entry + force + torque
 
 double unit(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }

@@ -1,8 +1,9 @@
 // pair_forces.cpp: the ball-ball system. One work item per candidate pair (contact row), its
 // contact law and, if bonded, its parallel bond, writing one slot (kernels/pair_row.hpp). Rows
 // go in blocks of 8 starting at multiples of 8: a block of common-case rows runs in the lanes of
-// one vector (kernels/pair_lanes.hpp, same bits), any other block row by row. Bonds whose pair is
-// not a candidate contact (stretched beyond the skin) follow in a second loop, each in its own slot.
+// one vector (kernels/pair_lanes.hpp, same bits), any other block row by row. Bonds whose pair
+// is not a candidate contact (stretched beyond the skin) follow in a second loop, each in its
+// own slot.
 // A bond that breaks writes zero force from this step on; its last forces stay in its row until
 // record_cracks() has catalogued them.
 #include <algorithm>

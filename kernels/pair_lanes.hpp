@@ -62,8 +62,12 @@ struct Rows {
   }
 };
 
+// Lanes of a column at the rows of a Rows (gather) and masked stores to them (scatter): AVX-512
+// instructions, or lane loops where the vectors are not AVX-512 registers.
 #if defined(__AVX512F__)
-inline __m256i ix(const uint32_t* v) { return _mm256_load_si256(reinterpret_cast<const __m256i*>(v)); }
+inline __m256i ix(const uint32_t* v) {
+  return _mm256_load_si256(reinterpret_cast<const __m256i*>(v));
+}
 inline Dv load(__m256i k, const double* p) {  // (the unmasked gather warns in GCC 12)
   return Dv(_mm512_mask_i32gather_pd(_mm512_setzero_pd(), 0xff, k, p, 8));
 }
@@ -90,17 +94,24 @@ inline void scatter(std::vector<Vec3>& col, const Rows& i, const V3& v, Mv use) 
 // Rows c0 .. c0+7 of a column (contiguous): plain loads and stores; a Vec3 column's 24 doubles
 // are moved between memory order (x0 y0 z0 x1 ...) and lane order (x0 .. x7, y0 .., z0 ..) by
 // two two-source permutations per vector.
-inline Dv load_rows(const std::vector<double>& col, size_t c0) { return Dv(_mm512_loadu_pd(&col[c0])); }
-inline void store_rows(std::vector<double>& col, size_t c0, Dv v) { _mm512_storeu_pd(&col[c0], __m512d(v)); }
+inline Dv load_rows(const std::vector<double>& col, size_t c0) {
+  return Dv(_mm512_loadu_pd(&col[c0]));
+}
+inline void store_rows(std::vector<double>& col, size_t c0, Dv v) {
+  _mm512_storeu_pd(&col[c0], __m512d(v));
+}
 inline V3 load_rows(const std::vector<Vec3>& col, size_t c0) {
   const double* p = &col[c0].x;
   const __m512d m0 = _mm512_loadu_pd(p), m1 = _mm512_loadu_pd(p + 8), m2 = _mm512_loadu_pd(p + 16);
   auto component = [&](const __m512i first, const __m512i second) {
     return Dv(_mm512_permutex2var_pd(_mm512_permutex2var_pd(m0, first, m1), second, m2));
   };
-  return {component(_mm512_setr_epi64(0, 3, 6, 9, 12, 15, 0, 0), _mm512_setr_epi64(0, 1, 2, 3, 4, 5, 10, 13)),
-          component(_mm512_setr_epi64(1, 4, 7, 10, 13, 0, 0, 0), _mm512_setr_epi64(0, 1, 2, 3, 4, 8, 11, 14)),
-          component(_mm512_setr_epi64(2, 5, 8, 11, 14, 0, 0, 0), _mm512_setr_epi64(0, 1, 2, 3, 4, 9, 12, 15))};
+  return {component(_mm512_setr_epi64(0, 3, 6, 9, 12, 15, 0, 0),
+                    _mm512_setr_epi64(0, 1, 2, 3, 4, 5, 10, 13)),
+          component(_mm512_setr_epi64(1, 4, 7, 10, 13, 0, 0, 0),
+                    _mm512_setr_epi64(0, 1, 2, 3, 4, 8, 11, 14)),
+          component(_mm512_setr_epi64(2, 5, 8, 11, 14, 0, 0, 0),
+                    _mm512_setr_epi64(0, 1, 2, 3, 4, 9, 12, 15))};
 }
 inline void store_rows(std::vector<Vec3>& col, size_t c0, const V3& v) {
   double* p = &col[c0].x;
@@ -108,9 +119,12 @@ inline void store_rows(std::vector<Vec3>& col, size_t c0, const V3& v) {
   auto part = [&](const __m512i first, const __m512i second) {
     return _mm512_permutex2var_pd(_mm512_permutex2var_pd(x, first, y), second, z);
   };
-  _mm512_storeu_pd(p, part(_mm512_setr_epi64(0, 8, 0, 1, 9, 0, 2, 10), _mm512_setr_epi64(0, 1, 8, 3, 4, 9, 6, 7)));
-  _mm512_storeu_pd(p + 8, part(_mm512_setr_epi64(0, 3, 11, 0, 4, 12, 0, 5), _mm512_setr_epi64(10, 1, 2, 11, 4, 5, 12, 7)));
-  _mm512_storeu_pd(p + 16, part(_mm512_setr_epi64(13, 0, 6, 14, 0, 7, 15, 0), _mm512_setr_epi64(0, 13, 2, 3, 14, 5, 6, 15)));
+  _mm512_storeu_pd(p, part(_mm512_setr_epi64(0, 8, 0, 1, 9, 0, 2, 10),
+                           _mm512_setr_epi64(0, 1, 8, 3, 4, 9, 6, 7)));
+  _mm512_storeu_pd(p + 8, part(_mm512_setr_epi64(0, 3, 11, 0, 4, 12, 0, 5),
+                               _mm512_setr_epi64(10, 1, 2, 11, 4, 5, 12, 7)));
+  _mm512_storeu_pd(p + 16, part(_mm512_setr_epi64(13, 0, 6, 14, 0, 7, 15, 0),
+                                _mm512_setr_epi64(0, 13, 2, 3, 14, 5, 6, 15)));
 }
 #else
 inline Dv gather(const std::vector<double>& col, const Rows& i) {
@@ -202,7 +216,8 @@ inline bool pair_block(World& world, size_t c0, uint32_t& broken) {
   const V3 point = x1 + (R1 + 0.5 * gap) * n;
   // pair_motion
   const V3 w1 = gather(P.spin, a), w2 = gather(P.spin, b);
-  const V3 V = (gather(P.velocity, b) + cross(w2, point - x2)) - (gather(P.velocity, a) + cross(w1, point - x1));
+  const V3 V = (gather(P.velocity, b) + cross(w2, point - x2)) -
+               (gather(P.velocity, a) + cross(w1, point - x1));
   const V3 d_delta = dt * V;
   const V3 d_shear = d_delta - dot(d_delta, n) * n;
   const Dv angle = 0.5 * dt * dot(w1 + w2, n);
@@ -227,7 +242,8 @@ inline bool pair_block(World& world, size_t c0, uint32_t& broken) {
   const Dv overlap = load_rows(C.ref_gap, c0) - gap;
   const Mv touching = ~(overlap <= 0.0);
   const Dv fn_c = load_rows(C.kn, c0) * overlap;
-  const V3 fs_trial = rotate(load_rows(C.shear_force, c0), load_rows(C.normal, c0)) - load_rows(C.ks, c0) * d_shear;
+  const V3 fs_trial = rotate(load_rows(C.shear_force, c0), load_rows(C.normal, c0)) -
+                      load_rows(C.ks, c0) * d_shear;
   const Dv limit = load_rows(C.friction, c0) * fn_c;
   const Dv fs2 = dot(fs_trial, fs_trial);
   const V3 fs_c = select(fs2 > limit * limit, (limit / sqrt(fs2)) * fs_trial, fs_trial);

@@ -39,8 +39,8 @@ inline BondStresses bond_stresses(double fn, const Vec3& fs, double mt, const Ve
   const double q = 1.0 / (g.area * g.radius);
   const double inv_area = q * g.radius;
   const double axial = -fn * inv_area;
-  return {axial + beta * norm(mb) * (4.0 * q), norm(fs) * inv_area + beta * std::fabs(mt) * (2.0 * q),
-          axial};
+  return {axial + beta * norm(mb) * (4.0 * q),
+          norm(fs) * inv_area + beta * std::fabs(mt) * (2.0 * q), axial};
 }
 
 // eq. 2.5: tau_c = c - sigma_F tan(phi), with sigma_F capped at sigma_c on the tension side.

@@ -3,6 +3,7 @@
 // break in both modes), every step's pair forces are computed from the same state both ways
 // and every column they write must agree bit for bit.
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <cstring>
 
 #include "kernels/pair_lanes.hpp"
@@ -47,13 +48,14 @@ TEST_CASE("8-lane pair kernel writes the scalar kernel's bits", "[determinism][u
         ++lane_blocks;
         continue;
       }
-      for (size_t c = c0; c < std::min(rows, c0 + lanes::kWidth); ++c) broken_lanes += pair_row(lanes, c);
+      for (size_t c = c0; c < std::min(rows, c0 + lanes::kWidth); ++c)
+        broken_lanes += pair_row(lanes, c);
     }
     steps_differing += broken_scalar != broken_lanes || !same_outputs(scalar, lanes);
     broken += broken_scalar;
+    const auto& C = scalar.contacts;
     for (size_t c = 0; c < rows; ++c)
-      sliding += scalar.contacts.normal_force[c] > 0.0 &&
-                 norm(scalar.contacts.shear_force[c]) >= scalar.contacts.friction[c] * scalar.contacts.normal_force[c];
+      sliding += C.normal_force[c] > 0.0 && norm(C.shear_force[c]) >= C.friction[c] * C.normal_force[c];
     test::run_steps(w, 1);
   }
   CHECK(steps_differing == 0);

@@ -30,8 +30,7 @@ uint32_t compute_pair_forces(World& world) {
     uint32_t broken_here = 0;
     for (size_t k = range.begin(); k != range.end(); ++k) {
       const size_t c0 = k * lanes::kWidth, c1 = std::min(c0 + lanes::kWidth, rows);
-      if (lanes::kUsed && c1 - c0 == lanes::kWidth && lanes::block_fits(world, c0) &&
-          lanes::pair_block(world, c0, broken_here))
+      if (lanes::kUsed && c1 - c0 == lanes::kWidth && lanes::pair_block(world, c0, broken_here))
         continue;
       for (size_t c = c0; c != c1; ++c) broken_here += pair_row(world, c);
     }

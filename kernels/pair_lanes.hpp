@@ -171,23 +171,10 @@ inline void store_rows(std::vector<Vec3>& col, size_t c0, const V3& v) {
 }
 #endif
 
-// Whether rows c0 .. c0+7 are all linear contacts whose bond, if intact, has zero friction angle
-// (tan(phi) = +-0 needs no libm call).
-inline bool block_fits(const World& world, size_t c0) {
-  const auto& C = world.contacts;
-  const auto& B = world.bonds;
-  bool fits = true;
-  for (size_t c = c0; c != c0 + kWidth; ++c) {
-    const uint32_t k = world.neighbours.contact_bond[c];
-    fits &= C.law[c] == ContactLaw::Linear;
-    fits &= k == kNoBond || B.state[k] != BondState::Intact || B.friction_angle[k] == 0.0;
-  }
-  return fits;
-}
-
-// Rows c0 .. c0+7 (all linear law, bonds intact with zero friction angle or absent, checked by
-// the caller). Returns false, having written nothing, if a spin angle is above 2^-8 rad;
-// otherwise writes the rows as the scalar kernel does and adds the bonds that broke to broken.
+// Rows c0 .. c0+7. Returns false, having written nothing, unless they are all linear contacts
+// whose bond, if intact, has zero friction angle (tan(phi) = +-0 needs no libm call) and whose
+// spin angles are at most 2^-8 rad; otherwise writes the rows as the scalar kernel does and adds
+// the bonds that broke to broken.
 inline bool pair_block(World& world, size_t c0, uint32_t& broken) {
   const auto& P = world.particles;
   auto& C = world.contacts;
@@ -197,6 +184,7 @@ inline bool pair_block(World& world, size_t c0, uint32_t& broken) {
   Rows a, b, bond;
   const size_t s0 = S.pair_begin + c0;
   Mv bonded;
+  bool fits = true;
   for (size_t l = 0; l < kWidth; ++l) {
     const size_t c = c0 + l;
     a.r[l] = C.i[c];
@@ -204,7 +192,9 @@ inline bool pair_block(World& world, size_t c0, uint32_t& broken) {
     const uint32_t k = world.neighbours.contact_bond[c];
     bonded[l] = k != kNoBond && B.state[k] == BondState::Intact ? -1 : 0;
     bond.r[l] = bonded[l] ? k : 0;
+    fits &= C.law[c] == ContactLaw::Linear && (!bonded[l] || B.friction_angle[k] == 0.0);
   }
+  if (!fits) return false;
   a.finish(), b.finish(), bond.finish();
   // pair_geometry
   const V3 x1 = gather(P.position, a), x2 = gather(P.position, b);
@@ -291,7 +281,7 @@ inline bool pair_block(World& world, size_t c0, uint32_t& broken) {
     const Dv abs_mt = mt < 0.0 ? -mt : mt;
     const Dv tau = sqrt(dot(fs, fs)) * inv_area + beta * abs_mt * (2.0 * q);
     const Dv sigma_c = get(B.tensile_strength);
-    const Dv tan_phi = get(B.friction_angle);  // +-0 (checked by the caller)
+    const Dv tan_phi = get(B.friction_angle);  // +-0 (checked above)
     const Dv tau_c = get(B.cohesion) - (sigma_c < axial ? sigma_c : axial) * tan_phi;
     const Mv tensile = sigma >= sigma_c, shear = tau >= tau_c;
     const Mv intact = bonded & ~tensile & ~shear;

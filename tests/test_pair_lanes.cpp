@@ -43,8 +43,7 @@ TEST_CASE("8-lane pair kernel writes the scalar kernel's bits", "[determinism][u
     const size_t rows = w.contacts.size();
     for (size_t c = 0; c < rows; ++c) broken_scalar += pair_row(scalar, c);
     for (size_t c0 = 0; c0 < rows; c0 += lanes::kWidth) {
-      if (c0 + lanes::kWidth <= rows && lanes::block_fits(lanes, c0) &&
-          lanes::pair_block(lanes, c0, broken_lanes)) {
+      if (c0 + lanes::kWidth <= rows && lanes::pair_block(lanes, c0, broken_lanes)) {
         ++lane_blocks;
         continue;
       }

@@ -9,7 +9,9 @@
 namespace gf {
 namespace {
 
-inline double sign(double v) { return v > 0.0 ? 1.0 : (v < 0.0 ? -1.0 : 0.0); }
+// +1, -1 or 0 (also for NaN), from two comparisons: no branch on the sign of a velocity, which
+// is random from particle to particle.
+inline double sign(double v) { return static_cast<double>((v > 0.0) - (v < 0.0)); }
 
 // One DOF per component: damped acceleration times dt (eq. 5.1).
 inline Vec3 damped_increment(const Vec3& f, const Vec3& v, double alpha, double dt_over_m) {

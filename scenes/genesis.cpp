@@ -85,38 +85,27 @@ void run_steps(World& w, uint64_t n) {
   for (uint64_t k = 0; k < n; ++k) step(w);
 }
 
-// How a settling ended.
-enum class SettleEnd { Threshold, Stalled, StepCap };
-
 // Settles until the unbalanced-force ratio is below the threshold, or it has set no new low for
 // stall_steps (0: never; a frictionless packing near jamming creeps, and its ratio has a floor
-// that can lie above the threshold), or the step cap is reached. Adds the steps run to `steps`.
-SettleEnd settle(World& w, double threshold, const PackingSpec& s, double& ratio, uint64_t& steps,
-                 const GenesisProgressFn& progress) {
+// that can lie above the threshold), or the step cap is reached. Adds the steps run to `steps`;
+// returns which rule ended it: "threshold", "stalled" or "step cap".
+const char* settle(World& w, double threshold, const PackingSpec& s, double& ratio, uint64_t& steps,
+                   const GenesisProgressFn& progress) {
   uint64_t done = 0, lowest_at = 0;
   double lowest = std::numeric_limits<double>::infinity();
   ratio = 1.0;
-  SettleEnd end = SettleEnd::StepCap;
+  const char* end = "step cap";
   while (done < s.max_settle_steps) {
     run_steps(w, kCheckEvery);
     done += kCheckEvery;
     ratio = mean_unbalanced_ratio(w);
     if (progress) progress("settle", std::min(1.0, std::log(ratio) / std::log(threshold)));
-    if (ratio < threshold) { end = SettleEnd::Threshold; break; }
+    if (ratio < threshold) { end = "threshold"; break; }
     if (ratio < lowest) { lowest = ratio; lowest_at = done; }
-    if (s.settle_stall_steps > 0 && done - lowest_at >= s.settle_stall_steps) { end = SettleEnd::Stalled; break; }
+    if (s.settle_stall_steps > 0 && done - lowest_at >= s.settle_stall_steps) { end = "stalled"; break; }
   }
   steps += done;
   return end;
-}
-
-const char* settle_end_name(SettleEnd e) {
-  switch (e) {
-    case SettleEnd::Threshold: return "threshold";
-    case SettleEnd::Stalled: return "stalled";
-    case SettleEnd::StepCap: return "step cap";
-  }
-  return "";
 }
 
 // Touching contacts per ball (ball-ball and ball-wall with a compressive force).
@@ -181,7 +170,7 @@ double install_isotropic_stress(World& w, std::vector<double>& radius, double vo
   double slope = mean_stress_per_radius_scale(w, volume);  // dp / d ln s
   for (int it = 0; it < kStressIterations; ++it) {
     if (std::fabs(p / sigma0 - 1.0) <= kStressTolerance) {
-      rep.settle_end = settle_end_name(settle(w, s.equilibrium_ratio, s, ratio, rep.settle_steps, {}));
+      rep.settle_end = settle(w, s.equilibrium_ratio, s, ratio, rep.settle_steps, {});
       p = mean_contact_stress(w, volume);
       if (std::fabs(p / sigma0 - 1.0) <= kStressTolerance) break;
     }
@@ -189,7 +178,7 @@ double install_isotropic_stress(World& w, std::vector<double>& radius, double vo
     const double previous_scale = scale, previous_p = p;
     scale *= std::exp(std::clamp(step, -kMaxScaleShrink, kMaxScaleGrowth));
     set_radii(w, radius, scale);
-    rep.settle_end = settle_end_name(settle(w, 10.0 * s.equilibrium_ratio, s, ratio, rep.settle_steps, {}));
+    rep.settle_end = settle(w, 10.0 * s.equilibrium_ratio, s, ratio, rep.settle_steps, {});
     p = mean_contact_stress(w, volume);
     slope = (p - previous_p) / std::log(scale / previous_scale);
   }
@@ -287,8 +276,8 @@ GenesisReport run_genesis(World& world, const GrainShape& shape, const PackingSp
   }
   // with sigma0 to install, the packing at the target porosity is only a start: settled loosely
   const bool relax_to_sigma0 = s.isotropic_stress > 0.0;
-  rep.settle_end = settle_end_name(settle(world, (relax_to_sigma0 ? 10.0 : 1.0) * s.equilibrium_ratio,
-                                          s, rep.unbalanced_ratio, rep.settle_steps, progress));
+  rep.settle_end = settle(world, (relax_to_sigma0 ? 10.0 : 1.0) * s.equilibrium_ratio,
+                                          s, rep.unbalanced_ratio, rep.settle_steps, progress);
   rep.locked_in_stress = rep.installed_stress = mean_contact_stress(world, vessel_volume);
   if (relax_to_sigma0) {
     if (progress) progress("isotropic stress", 0.0);

@@ -16,6 +16,12 @@ uint32_t wall_named(const World& w, const char* name) {
   throw std::runtime_error(std::string("uniaxial test needs a platen named '") + name + "'");
 }
 
+// Whether height z lies in the middle third of [zlo, zhi].
+bool in_middle_third(double z, double zlo, double zhi) {
+  const double h = zhi - zlo;
+  return z >= zlo + h / 3.0 && z <= zhi - h / 3.0;
+}
+
 // Lateral strain band (see the header).
 struct LateralBand {
   std::vector<uint32_t> balls;
@@ -30,11 +36,10 @@ struct LateralBand {
     double rmax = 0.0;
     for (size_t p = 0; p < P.size(); ++p)
       rmax = std::max(rmax, std::hypot(P.position[p].x - cx, P.position[p].y - cy));
-    const double h = zhi - zlo;
     for (size_t p = 0; p < P.size(); ++p) {
       const double z = P.position[p].z;
       const double r = std::hypot(P.position[p].x - cx, P.position[p].y - cy);
-      if (z < zlo + h / 3.0 || z > zhi - h / 3.0 || r < 0.75 * rmax) continue;
+      if (!in_middle_third(z, zlo, zhi) || r < 0.75 * rmax) continue;
       balls.push_back(static_cast<uint32_t>(p));
       r0.push_back(r);
     }
@@ -57,10 +62,9 @@ struct AxialGauge {
   double z0_mean = 0.0, z0_spread = 0.0;  // mean z0 and sum (z0 - mean)^2
 
   void init(const World& w, double zlo, double zhi) {
-    const double h = zhi - zlo;
     for (size_t p = 0; p < w.particles.size(); ++p) {
       const double z = w.particles.position[p].z;
-      if (z < zlo + h / 3.0 || z > zhi - h / 3.0) continue;
+      if (!in_middle_third(z, zlo, zhi)) continue;
       balls.push_back(static_cast<uint32_t>(p));
       z0.push_back(z);
       z0_mean += z;

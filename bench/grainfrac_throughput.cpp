@@ -7,7 +7,9 @@
 //
 // usage: grainfrac_throughput [--case NAME] [--threads T] [--steps S]
 //   cases: yade (the Yade peer specimen, file order), yade-sorted (same, Morton-sorted rows),
-//          fcc11k, fcc11k-random, fcc100k, fcc100k-random (jittered FCC, sorted / random rows)
+//          fcc11k, fcc11k-random, fcc100k, fcc100k-random (jittered FCC, sorted / random rows),
+//          fcc500 (the same lattice with 500 balls, about 1 MB: it stays in the core's L2 cache, so
+//          its cost per row is the kernels' compute cost without memory traffic)
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -71,7 +73,7 @@ size_t world_bytes(const gf::World& w) {
   s += bytes(B.i) + bytes(B.j) + bytes(B.state) + bytes(B.radius) + bytes(B.kn) + bytes(B.ks) +
        bytes(B.tensile_strength) +
        bytes(B.cohesion) + bytes(B.friction_angle) + bytes(B.moment_factor) +
-       bytes(B.normal_force) + bytes(B.shear_force) + bytes(B.twist_moment) +
+       bytes(B.rest_length) + bytes(B.normal_force) + bytes(B.shear_force) + bytes(B.twist_moment) +
        bytes(B.bend_moment) + bytes(B.normal) + bytes(B.broke_step);
   const auto& S = w.store;
   s += bytes(S.force) + bytes(S.torque1) + bytes(S.torque2) + bytes(S.offset) + bytes(S.entry);
@@ -105,6 +107,7 @@ size_t intact_bonds(const gf::World& w) {
 bool build_case(const std::string& name, gf::World& w) {
   if (name == "yade") return gf::bench::yade_paper_specimen(w, gf::bench::yade_paper_path(), false);
   if (name == "yade-sorted") return gf::bench::yade_paper_specimen(w, gf::bench::yade_paper_path(), true);
+  if (name == "fcc500") { gf::bench::lattice_specimen(w, 5, 5, 5, 1, true); return true; }
   if (name == "fcc11k") { gf::bench::lattice_specimen(w, 14, 14, 14, 1, true); return true; }
   if (name == "fcc11k-random") { gf::bench::lattice_specimen(w, 14, 14, 14, 1, false); return true; }
   if (name == "fcc100k") { gf::bench::lattice_specimen(w, 29, 29, 30, 1, true); return true; }

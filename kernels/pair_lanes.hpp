@@ -75,10 +75,26 @@ inline __mmask8 lanes_of(Mv m) { return _mm512_test_epi64_mask(__m512i(m), __m51
 inline Dv gather(const std::vector<double>& col, const Rows& i) {
   return load(ix(i.r), col.data());
 }
+// A Vec3 column's lanes: one masked 256-bit load of (x, y, z) per lane (the fourth double is
+// masked off, so the last row may be read) and a transpose to (x0..7), (y0..7), (z0..7) by four
+// 512-bit inserts, four two-source permutations and three 128-bit-lane shuffles. Measured here:
+// 5.2 ns per Vec3 column against 8.7 ns for three 8-element gathers, and the pair kernel 13-15 %
+// faster (bench/RESULTS.md section 11).
 inline V3 gather(const std::vector<Vec3>& col, const Rows& i) {
   const double* p = &col.data()->x;
-  const __m256i k = ix(i.r3);
-  return {load(k, p), load(k, p + 1), load(k, p + 2)};
+  auto two = [&](size_t l) {  // lanes l and l+1: [x y z 0 | x y z 0]
+    return _mm512_insertf64x4(_mm512_castpd256_pd512(_mm256_maskz_loadu_pd(0x7, p + i.r3[l])),
+                              _mm256_maskz_loadu_pd(0x7, p + i.r3[l + 1]), 1);
+  };
+  const __m512d q01 = two(0), q23 = two(2), q45 = two(4), q67 = two(6);
+  const __m512i xy = _mm512_setr_epi64(0, 4, 8, 12, 1, 5, 9, 13);
+  const __m512i zz = _mm512_setr_epi64(2, 6, 10, 14, 2, 6, 10, 14);
+  const __m512d xy03 = _mm512_permutex2var_pd(q01, xy, q23);
+  const __m512d xy47 = _mm512_permutex2var_pd(q45, xy, q67);
+  const __m512d z03 = _mm512_permutex2var_pd(q01, zz, q23);
+  const __m512d z47 = _mm512_permutex2var_pd(q45, zz, q67);
+  return {Dv(_mm512_shuffle_f64x2(xy03, xy47, 0x44)), Dv(_mm512_shuffle_f64x2(xy03, xy47, 0xee)),
+          Dv(_mm512_shuffle_f64x2(z03, z47, 0x44))};
 }
 inline void scatter(std::vector<double>& col, const Rows& i, Dv v, Mv use) {
   _mm512_mask_i32scatter_pd(col.data(), lanes_of(use), ix(i.r), __m512d(v), 8);

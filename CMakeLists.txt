@@ -67,4 +67,11 @@ if(GRAINFRAC_BENCH)
     add_executable(${name} ${src})
     target_link_libraries(${name} PRIVATE grainfrac_core benchmark::benchmark)
   endforeach()
+  # Smoke tests: the benchmarks run and print their figures (they are not timed here).
+  add_test(NAME bench_throughput_runs
+    COMMAND grainfrac_throughput --case fcc500 --threads 1 --threads 2 --steps 50)
+  set_tests_properties(bench_throughput_runs PROPERTIES PASS_REGULAR_EXPRESSION "fcc500 +2 ")
+  add_test(NAME bench_kernels_run
+    COMMAND bench_kernels --benchmark_filter=BM_Integrate/1 --benchmark_min_time=0.01)
+  set_tests_properties(bench_kernels_run PROPERTIES PASS_REGULAR_EXPRESSION "ns/item=")
 endif()

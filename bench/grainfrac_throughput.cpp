@@ -56,30 +56,35 @@ long status_kb(const char* field) {
 template <class T>
 size_t bytes(const std::vector<T>& v) { return v.capacity() * sizeof(T); }
 
-// Bytes held by every per-ball, per-contact, per-bond and force-store column of the world.
-size_t world_bytes(const gf::World& w) {
+// Bytes held by the world's columns, per table.
+struct MemoryUse {
+  size_t particles, contacts, wall_contacts, bonds, store, neighbours;
+  size_t total() const { return particles + contacts + wall_contacts + bonds + store + neighbours; }
+};
+
+MemoryUse memory_use(const gf::World& w) {
   const auto& P = w.particles;
-  size_t s = bytes(P.id) + bytes(P.position) + bytes(P.velocity) + bytes(P.spin) + bytes(P.force) +
-             bytes(P.torque) + bytes(P.applied_force) + bytes(P.radius) + bytes(P.mass) +
-             bytes(P.inertia) + bytes(P.group) + bytes(P.flags);
   const auto& C = w.contacts;
-  s += bytes(C.i) + bytes(C.j) + bytes(C.law) + bytes(C.kn) + bytes(C.ks) + bytes(C.friction) +
-       bytes(C.ref_gap) + bytes(C.shear_force) + bytes(C.normal) + bytes(C.joint) +
-       bytes(C.normal_force);
   const auto& W = w.wall_contacts;
-  s += bytes(W.ball) + bytes(W.wall) + bytes(W.kn) + bytes(W.ks) + bytes(W.friction) +
-       bytes(W.ref_gap) + bytes(W.shear_force) + bytes(W.normal) + bytes(W.normal_force);
   const auto& B = w.bonds;
-  s += bytes(B.i) + bytes(B.j) + bytes(B.state) + bytes(B.radius) + bytes(B.kn) + bytes(B.ks) +
-       bytes(B.tensile_strength) +
-       bytes(B.cohesion) + bytes(B.friction_angle) + bytes(B.moment_factor) +
-       bytes(B.rest_length) + bytes(B.normal_force) + bytes(B.shear_force) + bytes(B.twist_moment) +
-       bytes(B.bend_moment) + bytes(B.normal) + bytes(B.broke_step);
   const auto& S = w.store;
-  s += bytes(S.force) + bytes(S.torque1) + bytes(S.torque2) + bytes(S.offset) + bytes(S.entry);
-  s += bytes(w.neighbours.position_at_build) + bytes(w.neighbours.contact_bond) +
-       bytes(w.neighbours.lone_bonds);
-  return s;
+  const auto& N = w.neighbours;
+  return {
+      bytes(P.id) + bytes(P.position) + bytes(P.velocity) + bytes(P.spin) + bytes(P.force) +
+          bytes(P.torque) + bytes(P.applied_force) + bytes(P.radius) + bytes(P.mass) +
+          bytes(P.inertia) + bytes(P.group) + bytes(P.flags),
+      bytes(C.i) + bytes(C.j) + bytes(C.law) + bytes(C.kn) + bytes(C.ks) + bytes(C.friction) +
+          bytes(C.ref_gap) + bytes(C.shear_force) + bytes(C.normal) + bytes(C.joint) +
+          bytes(C.normal_force),
+      bytes(W.ball) + bytes(W.wall) + bytes(W.kn) + bytes(W.ks) + bytes(W.friction) +
+          bytes(W.ref_gap) + bytes(W.shear_force) + bytes(W.normal) + bytes(W.normal_force),
+      bytes(B.i) + bytes(B.j) + bytes(B.state) + bytes(B.radius) + bytes(B.kn) + bytes(B.ks) +
+          bytes(B.tensile_strength) + bytes(B.cohesion) + bytes(B.friction_angle) +
+          bytes(B.moment_factor) + bytes(B.rest_length) + bytes(B.normal_force) +
+          bytes(B.shear_force) + bytes(B.twist_moment) + bytes(B.bend_moment) + bytes(B.normal) +
+          bytes(B.broke_step),
+      bytes(S.force) + bytes(S.torque1) + bytes(S.torque2) + bytes(S.offset) + bytes(S.entry),
+      bytes(N.position_at_build) + bytes(N.contact_bond) + bytes(N.lone_bonds)};
 }
 
 // FNV-1a hash of every ball's position and spin bits: equal hashes = bitwise equal trajectories.
@@ -165,11 +170,17 @@ int run_case(const std::string& name, int threads, uint64_t steps_arg) {
               name.c_str(), threads, n, w.contacts.size(), intact_bonds(w),
               2.0 * w.contacts.size() / n, 2.0 * intact_bonds(w) / n, per_step * 1e3,
               cpu / steps * 1e3, n / per_step / 1e6, n * steps / cpu / 1e6, interactions / per_step / 1e6,
-              static_cast<double>(world_bytes(w)) / n, 1024.0 * (hwm - rss0) / n,
+              static_cast<double>(memory_use(w).total()) / n, 1024.0 * (hwm - rss0) / n,
               t[0] / steps * 1e6, t[1] / steps * 1e6, t[2] / steps * 1e6, t[3] / steps * 1e6,
               t[4] / steps * 1e6, t[5] / steps * 1e6,
               static_cast<unsigned long long>(w.neighbours.builds - builds0),
               static_cast<unsigned long long>(state_hash(w)));
+  const MemoryUse m = memory_use(w);
+  const double per = 1.0 / static_cast<double>(n);
+  std::printf("#   %s B/ball by table: particles %.0f, contacts %.0f, bonds %.0f, wall contacts %.0f, "
+              "force store and CSR %.0f, neighbour state %.0f\n",
+              name.c_str(), m.particles * per, m.contacts * per, m.bonds * per, m.wall_contacts * per,
+              m.store * per, m.neighbours * per);
   std::fflush(stdout);
   return 0;
 }

@@ -15,6 +15,7 @@
 
 #include <time.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -27,6 +28,7 @@
 #include <tbb/global_control.h>
 
 #include "bench/bench_specimens.hpp"
+#include "bench/pair_memory_floor.hpp"
 
 namespace {
 
@@ -109,6 +111,9 @@ size_t intact_bonds(const gf::World& w) {
   return n;
 }
 
+constexpr const char* kCases[] = {"yade", "yade-sorted", "fcc500", "fcc11k", "fcc11k-random",
+                                   "fcc100k", "fcc100k-random"};
+
 bool build_case(const std::string& name, gf::World& w) {
   if (name == "yade") return gf::bench::yade_paper_specimen(w, gf::bench::yade_paper_path(), false);
   if (name == "yade-sorted") return gf::bench::yade_paper_specimen(w, gf::bench::yade_paper_path(), true);
@@ -164,14 +169,24 @@ int run_case(const std::string& name, int threads, uint64_t steps_arg) {
   double t[6] = {0, 0, 0, 0, 0, 0};
   if (threads == 1) time_systems(w, steps, t);  // per-system CPU time: meaningful at 1 thread
   else for (uint64_t k = 0; k < steps; ++k) gf::step(w);  // same trajectory length for the hash
+  double floor = 0.0;  // the pair system's memory floor, thread CPU time per pass (1 thread)
+  if (threads == 1) {
+    gf::bench::PairMemoryFloor pass(w);
+    double sink = pass.pass(w);
+    const double t0 = thread_cpu_seconds();
+    for (uint64_t k = 0; k < steps; ++k) sink += pass.pass(w);
+    floor = thread_cpu_seconds() - t0;
+    if (sink == 42.0) std::printf("#\n");  // keeps the passes from being optimised away
+  }
   const long hwm = status_kb("VmHWM");
   const double per_step = wall / steps;
-  std::printf("%-15s %2d %7zu %7zu %7zu %6.2f %6.2f %8.3f %8.3f %8.2f %8.2f %8.1f %6.1f %6.1f | %5.1f %5.1f %6.1f %5.1f %5.1f %5.1f | %3llu %016llx\n",
+  std::printf("%-15s %2d %7zu %7zu %7zu %6.2f %6.2f %8.3f %8.3f %8.2f %8.2f %8.1f %6.1f %6.1f | %5.1f %5.1f %6.1f %6.1f %5.1f %5.1f %5.1f | %3llu %016llx\n",
               name.c_str(), threads, n, w.contacts.size(), intact_bonds(w),
               2.0 * w.contacts.size() / n, 2.0 * intact_bonds(w) / n, per_step * 1e3,
               cpu / steps * 1e3, n / per_step / 1e6, n * steps / cpu / 1e6, interactions / per_step / 1e6,
               static_cast<double>(memory_use(w).total()) / n, 1024.0 * (hwm - rss0) / n,
-              t[0] / steps * 1e6, t[1] / steps * 1e6, t[2] / steps * 1e6, t[3] / steps * 1e6,
+              t[0] / steps * 1e6, t[1] / steps * 1e6, t[2] / steps * 1e6, floor / steps * 1e6,
+              t[3] / steps * 1e6,
               t[4] / steps * 1e6, t[5] / steps * 1e6,
               static_cast<unsigned long long>(w.neighbours.builds - builds0),
               static_cast<unsigned long long>(state_hash(w)));
@@ -203,18 +218,26 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
+  for (const auto& c : cases)
+    if (std::find(std::begin(kCases), std::end(kCases), c) == std::end(kCases)) {
+      std::fprintf(stderr, "grainfrac_throughput: unknown case '%s' (expected one of:", c.c_str());
+      for (const char* k : kCases) std::fprintf(stderr, " %s", k);
+      std::fprintf(stderr, ")\n");
+      return 2;
+    }
   if (cases.empty()) cases = {"yade", "yade-sorted", "fcc11k", "fcc100k"};
   if (threads.empty()) threads = {1, 2};
   std::printf("# ms/step: wall time per step; cpu-ms: process CPU time per step (all threads);\n"
               "# Mps/cpus: million particle-steps per CPU-second (per-core rate); Mps/s: million particle-steps/s; Mint/s: million interaction\n"
               "# updates/s (candidate contacts + intact bonds + wall contacts); B/ball: bytes of the world's\n"
               "# columns per ball; HWM/ball: peak RSS above start per ball; us per system (thread CPU time,\n"
-              "# 1 thread only): integrate, neighbours, pairs (contacts and bonds), cracks, walls, gather; rb: rebuilds in the timed window;\n"
+              "# 1 thread only): integrate, neighbours, pairs (contacts and bonds), pair memory floor (the pair system's bytes moved\n"
+              "# without its arithmetic, bench/pair_memory_floor.hpp), cracks, walls, gather; rb: rebuilds in the timed window;\n"
               "# state hash: FNV-1a of all positions and spins at the end (equal = bitwise-equal run)\n");
-  std::printf("%-15s %2s %7s %7s %7s %6s %6s %8s %8s %8s %8s %8s %6s %6s | %5s %5s %6s %5s %5s %5s | %3s %s\n",
+  std::printf("%-15s %2s %7s %7s %7s %6s %6s %8s %8s %8s %8s %8s %6s %6s | %5s %5s %6s %6s %5s %5s %5s | %3s %s\n",
               "case", "th", "balls", "contact", "bonds", "c/ball", "b/ball", "ms/step", "cpu-ms", "Mps/s",
               "Mps/cpus",
-              "Mint/s", "B/ball", "HWM/b", "integ", "nbr", "pairs", "crack", "wall", "gathr", "rb", "state hash");
+              "Mint/s", "B/ball", "HWM/b", "integ", "nbr", "pairs", "floor", "crack", "wall", "gathr", "rb", "state hash");
   std::fflush(stdout);
   for (const auto& c : cases)
     for (int t : threads) {

@@ -34,6 +34,14 @@ struct BondTable {
   size_t size() const { return i.size(); }
 };
 
+// Calls f on every column of the table (each a vector of one value per bond).
+template <class F>
+void for_each_bond_column(BondTable& t, F&& f) {
+  f(t.i); f(t.j); f(t.state); f(t.radius); f(t.kn);
+  f(t.ks); f(t.tensile_strength); f(t.cohesion); f(t.friction_angle); f(t.moment_factor);
+  f(t.rest_length); f(t.normal_force); f(t.shear_force); f(t.twist_moment); f(t.bend_moment); f(t.normal); f(t.broke_step);
+}
+
 inline constexpr uint32_t kNoBond = 0xffffffffu;
 
 }  // namespace gf

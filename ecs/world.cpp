@@ -34,13 +34,6 @@ void for_each_wall_contact_column(WallContactTable& t, F&& f) {
   f(t.shear_force); f(t.normal); f(t.normal_force);
 }
 
-template <class F>
-void for_each_bond_column(BondTable& t, F&& f) {
-  f(t.i); f(t.j); f(t.state); f(t.radius); f(t.kn);
-  f(t.ks); f(t.tensile_strength); f(t.cohesion); f(t.friction_angle); f(t.moment_factor);
-  f(t.rest_length); f(t.normal_force); f(t.shear_force); f(t.twist_moment); f(t.bend_moment); f(t.normal); f(t.broke_step);
-}
-
 // Renumbers pair endpoints through `map` (old row -> new row, or -1 = removed), drops pairs with
 // a removed end, swaps ends so that i < j (negating the vectors that act on body 2), and returns
 // the surviving rows in (i, j) order when `sort` is set.

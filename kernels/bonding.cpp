@@ -41,6 +41,8 @@ size_t install_bonds(World& world, double gap_tolerance) {
     B.broke_step.push_back(0);
     ++added;
   }
+  // The columns grew by doubling; give back the unused capacity (up to half of each column).
+  for_each_bond_column(B, [](auto& column) { column.shrink_to_fit(); });
   world.neighbours.valid = false;  // new slots: lay out the force store again and
   update_neighbours(world);        // re-estimate dt with the bond stiffnesses before any step
   return added;

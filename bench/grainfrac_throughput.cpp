@@ -133,18 +133,39 @@ double thread_cpu_seconds() {
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
-// Steps `steps` times through the systems one by one (as step() does after its first step), accumulating each system's thread CPU time.
-void time_systems(gf::World& w, uint64_t steps, double (&t)[6]) {
+// The timed windows are split into kChunks equal chunks and each figure is that of its fastest
+// chunk (its median chunk is printed beside the step time): the build machine is a VM whose
+// speed drifts by up to 2x over seconds to minutes, and the fastest chunk is the figure least
+// affected by the other tenants.
+constexpr int kChunks = 5;
+
+struct Chunk {
+  double wall = 0.0, cpu = 0.0;
+};
+
+// Steps through the systems one by one (as step() does after its first step) in kChunks chunks
+// of `per_chunk` steps; t gets each system's thread CPU time per step in the chunk whose systems
+// took least in total.
+void time_systems(gf::World& w, uint64_t per_chunk, double (&t)[6]) {
   void (*const systems[6])(gf::World&) = {  // the order of step()
       gf::integrate, [](gf::World& x) { gf::update_neighbours(x); },
       [](gf::World& x) { gf::compute_pair_forces(x); }, gf::record_cracks, gf::compute_wall_forces,
       gf::gather_forces};
-  for (uint64_t k = 0; k < steps; ++k)
-    for (int s = 0; s < 6; ++s) {
-      const double t0 = thread_cpu_seconds();
-      systems[s](w);
-      t[s] += thread_cpu_seconds() - t0;
+  double best_total = 1e300;
+  for (int chunk = 0; chunk < kChunks; ++chunk) {
+    double c[6] = {0, 0, 0, 0, 0, 0};
+    for (uint64_t k = 0; k < per_chunk; ++k)
+      for (int s = 0; s < 6; ++s) {
+        const double t0 = thread_cpu_seconds();
+        systems[s](w);
+        c[s] += thread_cpu_seconds() - t0;
+      }
+    const double total = c[0] + c[1] + c[2] + c[3] + c[4] + c[5];
+    if (total < best_total) {
+      best_total = total;
+      for (int s = 0; s < 6; ++s) t[s] = c[s] / per_chunk;
     }
+  }
 }
 
 int run_case(const std::string& name, int threads, uint64_t steps_arg) {
@@ -158,36 +179,43 @@ int run_case(const std::string& name, int threads, uint64_t steps_arg) {
   }
   const size_t n = w.particles.size();
   const uint64_t steps = steps_arg ? steps_arg : std::max<uint64_t>(100, 20'000'000 / n);
+  const uint64_t per_chunk = std::max<uint64_t>(1, steps / kChunks);
   for (int k = 0; k < 50; ++k) gf::step(w);  // warm-up (includes the first neighbour build)
   const uint64_t builds0 = w.neighbours.builds;
-  const auto t0 = Clock::now();
-  const double cpu0 = cpu_seconds();
-  for (uint64_t k = 0; k < steps; ++k) gf::step(w);
-  const double wall = seconds_since(t0);
-  const double cpu = cpu_seconds() - cpu0;
+  std::vector<Chunk> chunks(kChunks);
+  for (auto& chunk : chunks) {
+    const auto t0 = Clock::now();
+    const double cpu0 = cpu_seconds();
+    for (uint64_t k = 0; k < per_chunk; ++k) gf::step(w);
+    chunk = {seconds_since(t0) / per_chunk, (cpu_seconds() - cpu0) / per_chunk};
+  }
+  std::sort(chunks.begin(), chunks.end(), [](const Chunk& x, const Chunk& y) { return x.wall < y.wall; });
+  const double per_step = chunks.front().wall, per_step_cpu = chunks.front().cpu;
+  const double median = chunks[kChunks / 2].wall;
   const size_t interactions = w.contacts.size() + intact_bonds(w) + w.wall_contacts.size();
   double t[6] = {0, 0, 0, 0, 0, 0};
-  if (threads == 1) time_systems(w, steps, t);  // per-system CPU time: meaningful at 1 thread
-  else for (uint64_t k = 0; k < steps; ++k) gf::step(w);  // same trajectory length for the hash
-  double floor = 0.0;  // the pair system's memory floor, thread CPU time per pass (1 thread)
+  if (threads == 1) time_systems(w, per_chunk, t);  // per-system CPU time: meaningful at 1 thread
+  else for (uint64_t k = 0; k < kChunks * per_chunk; ++k) gf::step(w);  // same trajectory length
+  double floor = 1e300;  // the pair system's memory floor, thread CPU time per pass (1 thread)
   if (threads == 1) {
     gf::bench::PairMemoryFloor pass(w);
     double sink = pass.pass(w);
-    const double t0 = thread_cpu_seconds();
-    for (uint64_t k = 0; k < steps; ++k) sink += pass.pass(w);
-    floor = thread_cpu_seconds() - t0;
+    for (int chunk = 0; chunk < kChunks; ++chunk) {
+      const double t0 = thread_cpu_seconds();
+      for (uint64_t k = 0; k < per_chunk; ++k) sink += pass.pass(w);
+      floor = std::min(floor, (thread_cpu_seconds() - t0) / per_chunk);
+    }
     if (sink == 42.0) std::printf("#\n");  // keeps the passes from being optimised away
+  } else {
+    floor = 0.0;
   }
   const long hwm = status_kb("VmHWM");
-  const double per_step = wall / steps;
-  std::printf("%-15s %2d %7zu %7zu %7zu %6.2f %6.2f %8.3f %8.3f %8.2f %8.2f %8.1f %6.1f %6.1f | %5.1f %5.1f %6.1f %6.1f %5.1f %5.1f %5.1f | %3llu %016llx\n",
+  std::printf("%-15s %2d %7zu %7zu %7zu %6.2f %6.2f %8.3f %8.3f %8.3f %8.2f %8.2f %8.1f %6.1f %6.1f | %5.1f %5.1f %6.1f %6.1f %5.1f %5.1f %5.1f | %3llu %016llx\n",
               name.c_str(), threads, n, w.contacts.size(), intact_bonds(w),
-              2.0 * w.contacts.size() / n, 2.0 * intact_bonds(w) / n, per_step * 1e3,
-              cpu / steps * 1e3, n / per_step / 1e6, n * steps / cpu / 1e6, interactions / per_step / 1e6,
+              2.0 * w.contacts.size() / n, 2.0 * intact_bonds(w) / n, per_step * 1e3, median * 1e3,
+              per_step_cpu * 1e3, n / per_step / 1e6, n / per_step_cpu / 1e6, interactions / per_step / 1e6,
               static_cast<double>(memory_use(w).total()) / n, 1024.0 * (hwm - rss0) / n,
-              t[0] / steps * 1e6, t[1] / steps * 1e6, t[2] / steps * 1e6, floor / steps * 1e6,
-              t[3] / steps * 1e6,
-              t[4] / steps * 1e6, t[5] / steps * 1e6,
+              t[0] * 1e6, t[1] * 1e6, t[2] * 1e6, floor * 1e6, t[3] * 1e6, t[4] * 1e6, t[5] * 1e6,
               static_cast<unsigned long long>(w.neighbours.builds - builds0),
               static_cast<unsigned long long>(state_hash(w)));
   const MemoryUse m = memory_use(w);
@@ -227,15 +255,16 @@ int main(int argc, char** argv) {
     }
   if (cases.empty()) cases = {"yade", "yade-sorted", "fcc11k", "fcc100k"};
   if (threads.empty()) threads = {1, 2};
-  std::printf("# ms/step: wall time per step; cpu-ms: process CPU time per step (all threads);\n"
+  std::printf("# The timed window is 5 chunks; figures are those of the fastest chunk (median: the median chunk's ms/step).\n"
+              "# ms/step: wall time per step; cpu-ms: process CPU time per step (all threads);\n"
               "# Mps/cpus: million particle-steps per CPU-second (per-core rate); Mps/s: million particle-steps/s; Mint/s: million interaction\n"
               "# updates/s (candidate contacts + intact bonds + wall contacts); B/ball: bytes of the world's\n"
               "# columns per ball; HWM/ball: peak RSS above start per ball; us per system (thread CPU time,\n"
               "# 1 thread only): integrate, neighbours, pairs (contacts and bonds), pair memory floor (the pair system's bytes moved\n"
               "# without its arithmetic, bench/pair_memory_floor.hpp), cracks, walls, gather; rb: rebuilds in the timed window;\n"
               "# state hash: FNV-1a of all positions and spins at the end (equal = bitwise-equal run)\n");
-  std::printf("%-15s %2s %7s %7s %7s %6s %6s %8s %8s %8s %8s %8s %6s %6s | %5s %5s %6s %6s %5s %5s %5s | %3s %s\n",
-              "case", "th", "balls", "contact", "bonds", "c/ball", "b/ball", "ms/step", "cpu-ms", "Mps/s",
+  std::printf("%-15s %2s %7s %7s %7s %6s %6s %8s %8s %8s %8s %8s %8s %6s %6s | %5s %5s %6s %6s %5s %5s %5s | %3s %s\n",
+              "case", "th", "balls", "contact", "bonds", "c/ball", "b/ball", "ms/step", "median", "cpu-ms", "Mps/s",
               "Mps/cpus",
               "Mint/s", "B/ball", "HWM/b", "integ", "nbr", "pairs", "floor", "crack", "wall", "gathr", "rb", "state hash");
   std::fflush(stdout);

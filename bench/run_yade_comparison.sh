@@ -23,7 +23,7 @@ for pass in $(seq 1 "$passes"); do
                   --steps 100000 --seconds "$secs" 2>&1 | grep '^SUMMARY' || true)
     gf_line=$("$tool" --case yade-sorted --threads "$j" --steps 2000 | grep '^yade-sorted')
     yade_sps=$(sed -n 's/.*s_per_step=\([0-9.e+-]*\).*/\1/p' <<< "$yade_line")
-    gf_ms=$(awk '{print $8}' <<< "$gf_line")
+    gf_ms=$(awk '{print $9}' <<< "$gf_line")  # the median chunk: Yade's figure is a mean, not a best
     ratio=$(awk -v y="$yade_sps" -v g="$gf_ms" 'BEGIN { if (y > 0 && g > 0) printf "%.1f", y * 1e3 / g; else print "n/a" }')
     echo "pass $pass threads $j: yade s/step=${yade_sps:-FAILED}  grainfrac ms/step=$gf_ms  ratio(particle-steps/s grainfrac/yade)=$ratio"
     echo "  yade:      $yade_line"

@@ -145,9 +145,11 @@ void BM_Triad(benchmark::State& state) {
 }
 
 // Machine reference: independent mul+add chains in registers, compiled as the kernels are
-// (no FMA contraction). Reports the achievable flop rate of one core.
+// (no FMA contraction). Reports the achievable flop rate of one core. 128 chains are 16 AVX-512
+// registers: enough independent work to cover the latency of a multiply and an add (32 chains,
+// 4 registers, measured 37.6 GFLOP/s here: latency-bound, not the peak).
 void BM_PeakMulAdd(benchmark::State& state) {
-  constexpr int kChains = 32;
+  constexpr int kChains = 128;
   double x[kChains];
   for (int k = 0; k < kChains; ++k) x[k] = 1.0 + k * 1e-3;
   const double m = 0.999999, a = 1e-7;

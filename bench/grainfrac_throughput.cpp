@@ -3,9 +3,12 @@
 // particle-steps/s, interaction updates/s (candidate contacts + intact bonds + wall contacts),
 // ms/step and the time per system, and the memory per ball (exact bytes of the world's
 // component columns, and the process's peak resident set VmHWM above its start).
-// Each case runs in its own child process so that VmHWM is that case's own peak.
+// Each case runs in its own child process so that VmHWM is that case's own peak. With
+// --interleaved all cases run in one process, round-robin by chunks, and it prints the speed-up
+// over the first thread count and the cost per ball-step relative to the first case, each ratio
+// taken under the same machine load.
 //
-// usage: grainfrac_throughput [--case NAME] [--threads T] [--steps S]
+// usage: grainfrac_throughput [--case NAME]... [--threads T]... [--steps S] [--interleaved]
 //   cases: yade (the Yade peer specimen, file order), yade-sorted (same, Morton-sorted rows),
 //          fcc11k, fcc11k-random, fcc100k, fcc100k-random (jittered FCC, sorted / random rows),
 //          fcc500 (the same lattice with 500 balls, about 1 MB: it stays in the core's L2 cache, so
@@ -22,10 +25,12 @@
 #include <cstring>
 #include <exception>
 #include <fstream>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include <tbb/global_control.h>
+#include <tbb/task_arena.h>
 
 #include "bench/bench_specimens.hpp"
 #include "bench/pair_memory_floor.hpp"
@@ -228,20 +233,79 @@ int run_case(const std::string& name, int threads, uint64_t steps_arg) {
   return 0;
 }
 
+// --interleaved: every case is built once in this process and stepped in rounds, one chunk per
+// (case, thread count) per round, so that the ratios between thread counts and between
+// specimen sizes are taken under the same machine load (the VM's speed drifts over seconds to
+// minutes, more than the effects measured). The trajectory does not depend on the thread count,
+// so one world per case serves every thread count.
+int run_interleaved(const std::vector<std::string>& cases, const std::vector<int>& threads,
+                    uint64_t steps_arg) {
+  struct Case {
+    std::string name;
+    gf::World world;
+    uint64_t per_chunk = 0;
+    std::vector<std::vector<double>> chunks;  // [thread count][round]: wall s per step
+  };
+  std::vector<Case> runs(cases.size());
+  for (size_t c = 0; c < cases.size(); ++c) {
+    runs[c].name = cases[c];
+    if (!build_case(cases[c], runs[c].world)) {
+      std::fprintf(stderr, "grainfrac_throughput: specimen %s not available\n", cases[c].c_str());
+      return 1;
+    }
+    const size_t n = runs[c].world.particles.size();
+    const uint64_t steps = steps_arg ? steps_arg : std::max<uint64_t>(100, 20'000'000 / n);
+    runs[c].per_chunk = std::max<uint64_t>(1, steps / kChunks);
+    runs[c].chunks.assign(threads.size(), {});
+    for (int k = 0; k < 50; ++k) gf::step(runs[c].world);
+  }
+  std::vector<std::unique_ptr<tbb::task_arena>> arenas;
+  for (int t : threads) arenas.push_back(std::make_unique<tbb::task_arena>(t));
+  for (int round = 0; round < kChunks; ++round)
+    for (auto& r : runs)
+      for (size_t t = 0; t < threads.size(); ++t) {
+        const auto t0 = Clock::now();
+        arenas[t]->execute([&] {
+          for (uint64_t k = 0; k < r.per_chunk; ++k) gf::step(r.world);
+        });
+        r.chunks[t].push_back(seconds_since(t0) / r.per_chunk);
+      }
+  std::printf("# interleaved: %d rounds, one chunk per case and thread count per round; best and median chunk\n", kChunks);
+  std::printf("%-15s %2s %7s %9s %9s %9s %12s %14s\n", "case", "th", "balls", "ms/step", "median",
+              "Mps/s", "speed-up", "cost vs case 1");
+  std::vector<double> first_cost(threads.size());  // s per ball-step of the first case
+  for (size_t c = 0; c < runs.size(); ++c)
+    for (size_t t = 0; t < threads.size(); ++t) {
+      auto v = runs[c].chunks[t];
+      std::sort(v.begin(), v.end());
+      const double n = static_cast<double>(runs[c].world.particles.size());
+      const auto& one = runs[c].chunks[0];
+      const double best_first_threads = *std::min_element(one.begin(), one.end());
+      const double cost = v.front() / n;
+      if (c == 0) first_cost[t] = cost;
+      std::printf("%-15s %2d %7.0f %9.3f %9.3f %9.2f %12.2f %14.2f\n", runs[c].name.c_str(), threads[t], n,
+                  v.front() * 1e3, v[v.size() / 2] * 1e3, n / v.front() / 1e6,
+                  best_first_threads / v.front(), cost / first_cost[t]);
+    }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   std::vector<std::string> cases;
   std::vector<int> threads;
   uint64_t steps = 0;
+  bool interleaved = false;
   for (int a = 1; a < argc; ++a) {
     const std::string arg = argv[a];
-    if (arg == "--case" && a + 1 < argc) cases.push_back(argv[++a]);
+    if (arg == "--interleaved") interleaved = true;
+    else if (arg == "--case" && a + 1 < argc) cases.push_back(argv[++a]);
     else if (arg == "--threads" && a + 1 < argc) threads.push_back(std::atoi(argv[++a]));
     else if (arg == "--steps" && a + 1 < argc) steps = std::strtoull(argv[++a], nullptr, 10);
     else {
       std::fprintf(stderr, "grainfrac_throughput: unknown argument '%s'\n"
-                           "usage: grainfrac_throughput [--case NAME]... [--threads T]... [--steps S]\n",
+                           "usage: grainfrac_throughput [--case NAME]... [--threads T]... [--steps S] [--interleaved]\n",
                    arg.c_str());
       return 2;
     }
@@ -255,6 +319,12 @@ int main(int argc, char** argv) {
     }
   if (cases.empty()) cases = {"yade", "yade-sorted", "fcc11k", "fcc100k"};
   if (threads.empty()) threads = {1, 2};
+  for (int t : threads)
+    if (t < 1) {
+      std::fprintf(stderr, "grainfrac_throughput: --threads expects a positive integer\n");
+      return 2;
+    }
+  if (interleaved) return run_interleaved(cases, threads, steps);
   std::printf("# The timed window is 5 chunks; figures are those of the fastest chunk (median: the median chunk's ms/step).\n"
               "# ms/step: wall time per step; cpu-ms: process CPU time per step (all threads);\n"
               "# Mps/cpus: million particle-steps per CPU-second (per-core rate); Mps/s: million particle-steps/s; Mint/s: million interaction\n"

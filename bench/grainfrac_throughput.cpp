@@ -11,7 +11,7 @@
 // usage: grainfrac_throughput [--case NAME]... [--threads T]... [--steps S] [--interleaved]
 //   cases: yade (the Yade peer specimen, file order), yade-sorted (same, Morton-sorted rows),
 //          fcc11k, fcc11k-random, fcc100k, fcc100k-random (jittered FCC, sorted / random rows),
-//          fcc500 (the same lattice with 500 balls, about 1 MB: it stays in the core's L2 cache, so
+//          fcc500 (the same lattice with 500 balls, 0.8 MB of tables: it stays in the core's L2 cache, so
 //          its cost per row is the kernels' compute cost without memory traffic)
 #include <sys/wait.h>
 #include <unistd.h>

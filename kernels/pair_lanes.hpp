@@ -78,8 +78,8 @@ inline Dv gather(const std::vector<double>& col, const Rows& i) {
 // A Vec3 column's lanes: one masked 256-bit load of (x, y, z) per lane (the fourth double is
 // masked off, so the last row may be read) and a transpose to (x0..7), (y0..7), (z0..7) by four
 // 512-bit inserts, four two-source permutations and three 128-bit-lane shuffles. Measured here:
-// 5.2 ns per Vec3 column against 8.7 ns for three 8-element gathers, and the pair kernel 13-15 %
-// faster (bench/RESULTS.md section 11).
+// 5.2 ns per Vec3 column against 8.7 ns for three 8-element gathers; the pair kernel takes 14-17 %
+// less time in cache and 8-11 % less at 11k balls (bench/RESULTS.md section 11).
 inline V3 gather(const std::vector<Vec3>& col, const Rows& i) {
   const double* p = &col.data()->x;
   auto two = [&](size_t l) {  // lanes l and l+1: [x y z 0 | x y z 0]

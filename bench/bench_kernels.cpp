@@ -26,9 +26,11 @@ namespace {
 // count +, -, * and comparisons as one; sqrt and div are listed apart (each one instruction of
 // ~15-25 cycles; the spin's sine and cosine are a polynomial, counted in the flops). Bytes: per-item columns read + written, the three
 // force-store slots (72 B), and the particle data (x, v, w, R: 80 B per ball) amortised over
-// the items that share a ball in a sorted packing (~10 per ball).
+// the items that share a ball in a sorted packing (~10 per ball). A bond that shares its contact
+// row keeps its normal history there (kernels/bond_normal.hpp), so its 24-byte normal is not
+// moved twice.
 constexpr double kContactFlops = 208, kContactBytes = 89 + 56 + 72 + 16;    // + sqrt, 2 div
-constexpr double kBondFlops = 313, kBondBytes = 8 + 1 + 80 + 88 + 88 + 72 + 17;  // + 3 sqrt, 3 div
+constexpr double kBondFlops = 313, kBondBytes = 8 + 1 + 80 + 64 + 64 + 72 + 17;  // + 3 sqrt, 3 div
 constexpr double kGatherFlops = 6, kGatherBytes = 4 + 48;  // per incidence: entry + force + torque
 
 double unit(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }

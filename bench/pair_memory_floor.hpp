@@ -19,7 +19,7 @@ class PairMemoryFloor {
       : c_shear_(w.contacts.shear_force), c_normal_(w.contacts.normal),
         c_force_(w.contacts.normal_force), b_force_(w.bonds.normal_force),
         b_shear_(w.bonds.shear_force), b_twist_(w.bonds.twist_moment),
-        b_bend_(w.bonds.bend_moment), b_normal_(w.bonds.normal), s_force_(w.store.force),
+        b_bend_(w.bonds.bend_moment), s_force_(w.store.force),
         s_torque1_(w.store.torque1), s_torque2_(w.store.torque2) {}
 
   // One pass; returns a sum of what it read, so that no read can be dropped.
@@ -46,8 +46,7 @@ class PairMemoryFloor {
       b_force_[k] = sum;
       b_shear_[k] += e;
       b_twist_[k] += 1e-30;
-      b_bend_[k] += e;
-      b_normal_[k] += e;
+      b_bend_[k] += e;  // (its normal is the row's: kernels/bond_normal.hpp)
     }
     return sum;
   }
@@ -57,7 +56,7 @@ class PairMemoryFloor {
   std::vector<double> c_force_, b_force_;
   std::vector<Vec3> b_shear_;
   std::vector<double> b_twist_;
-  std::vector<Vec3> b_bend_, b_normal_, s_force_, s_torque1_, s_torque2_;
+  std::vector<Vec3> b_bend_, s_force_, s_torque1_, s_torque2_;
 };
 
 }  // namespace gf::bench

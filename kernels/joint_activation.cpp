@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "kernels/bond_normal.hpp"
 #include "kernels/joint_planes.hpp"
 #include "kernels/systems.hpp"
 
@@ -44,8 +45,11 @@ void install_flaw(World& world, size_t jp, size_t b) {
   auto& B = world.bonds;
   const auto& P = world.particles;
   const uint32_t p1 = B.i[b], p2 = B.j[b];
-  Vec3 force = B.normal_force[b] * B.normal[b] + B.shear_force[b];  // bond force on body 2
   const int64_t row = find_contact_row(world.contacts, p1, p2);
+  const bool shared = row >= 0 && world.neighbours.contact_bond[row] == b &&
+                      normal_in_row(world.contacts, B, static_cast<size_t>(row), static_cast<uint32_t>(b));
+  const Vec3 n = shared ? world.contacts.normal[row] : B.normal[b];  // kernels/bond_normal.hpp
+  Vec3 force = B.normal_force[b] * n + B.shear_force[b];  // bond force on body 2
   if (row >= 0 && world.contacts.law[row] == ContactLaw::Linear)
     force += world.contacts.normal_force[row] * world.contacts.normal[row] +
              world.contacts.shear_force[row];

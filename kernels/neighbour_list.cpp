@@ -11,6 +11,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_reduce.h>
 
+#include "kernels/bond_normal.hpp"
 #include "kernels/broadphase.hpp"
 #include "kernels/joint_planes.hpp"
 #include "kernels/linear_contact.hpp"
@@ -139,13 +140,12 @@ void merge_wall_contacts(World& world, double skin) {
   world.wall_contacts = std::move(C);
 }
 
-// Each bond finds the contact row of its pair by binary search on the (i, j)-sorted rows. The
-// first bond of a pair shares that row's frame (kernels/pair_forces.cpp); a bond whose pair is
-// no candidate (stretched beyond the skin), or a second bond on one pair, is a lone bond.
-void pair_bonds_with_contacts(World& world) {
-  const auto& C = world.contacts;
-  const auto& B = world.bonds;
-  auto& N = world.neighbours;
+// The contact row each bond shares: each bond finds the row of its pair by binary search on the
+// (i, j)-sorted rows, and the first bond of a pair (ascending bond index) shares it. A bond whose
+// pair is no candidate (stretched beyond the skin), or a second bond on one pair, shares none
+// (kNoBond). A function of the two tables only, so it holds for the old tables at a rebuild
+// even after a permutation or removal made NeighbourState::contact_bond stale.
+std::vector<uint32_t> shared_rows(const ContactTable& C, const BondTable& B) {
   std::vector<uint32_t> row(B.size());
   tbb::parallel_for(tbb::blocked_range<size_t>(0, B.size(), 4096), [&](const auto& range) {
     for (size_t b = range.begin(); b != range.end(); ++b) {
@@ -154,11 +154,42 @@ void pair_bonds_with_contacts(World& world) {
       row[b] = found ? static_cast<uint32_t>(c) : kNoBond;
     }
   });
+  std::vector<uint8_t> taken(C.size(), 0);
+  for (size_t b = 0; b < B.size(); ++b) {
+    if (row[b] == kNoBond) continue;
+    if (taken[row[b]]) row[b] = kNoBond;
+    else taken[row[b]] = 1;
+  }
+  return row;
+}
+
+// Before the old contact rows go: the normal history a bond keeps in its row
+// (kernels/bond_normal.hpp) is copied into the bond's own column.
+void move_bond_normals_out_of_rows(World& world) {
+  const auto& C = world.contacts;
+  auto& B = world.bonds;
+  const std::vector<uint32_t> row = shared_rows(C, B);
+  for (size_t b = 0; b < B.size(); ++b)
+    if (row[b] != kNoBond && normal_in_row(C, B, row[b], static_cast<uint32_t>(b)))
+      B.normal[b] = C.normal[row[b]];
+}
+
+// The bonds that share the new rows (NeighbourState::contact_bond); the others are lone bonds,
+// each with its own slot. Then a shared row takes its bond's normal history.
+void pair_bonds_with_contacts(World& world) {
+  auto& C = world.contacts;
+  const auto& B = world.bonds;
+  auto& N = world.neighbours;
+  const std::vector<uint32_t> row = shared_rows(C, B);
   N.contact_bond.assign(C.size(), kNoBond);
   N.lone_bonds.clear();
   for (size_t b = 0; b < B.size(); ++b) {
-    if (row[b] != kNoBond && N.contact_bond[row[b]] == kNoBond) N.contact_bond[row[b]] = static_cast<uint32_t>(b);
-    else N.lone_bonds.push_back(static_cast<uint32_t>(b));
+    if (row[b] == kNoBond) {
+      N.lone_bonds.push_back(static_cast<uint32_t>(b));
+      continue;
+    }
+    N.contact_bond[row[b]] = static_cast<uint32_t>(b);
+    if (normal_in_row(C, B, row[b], static_cast<uint32_t>(b))) C.normal[row[b]] = B.normal[b];
   }
 }
 
@@ -229,6 +260,7 @@ bool update_neighbours(World& world) {
   }
   PairList pairs;
   find_candidate_pairs(world.particles.position, world.particles.radius, N.skin, pairs);
+  move_bond_normals_out_of_rows(world);
   merge_ball_contacts(world, pairs);
   merge_wall_contacts(world, N.skin);
   pair_bonds_with_contacts(world);

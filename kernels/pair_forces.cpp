@@ -49,7 +49,7 @@ uint32_t compute_pair_forces(World& world) {
       PairFrame f = pair_geometry(P, a, b);
       pair_motion(P, a, b, dt, f);
       Vec3 F, M;
-      broken_here += add_bond(world, bond, f, a, b, F, M);
+      broken_here += add_bond(world, bond, f, B.normal[bond], true, a, b, F, M);
       write_slot(S, slot, f, F, M);
     }
     if (broken_here) broken.fetch_add(broken_here, std::memory_order_relaxed);

@@ -233,14 +233,17 @@ inline bool pair_block(World& world, size_t c0, uint32_t& broken) {
   const Dv a2 = angle * angle;
   const Dv cs = 1.0 + a2 * (-0.5 + a2 * (1.0 / 24.0));
   const Dv sn = angle + angle * (a2 * (-1.0 / 6.0 + a2 * (1.0 / 120.0)));
-  // plane_turn + rotate_into_plane, the turn shared by every vector rotated from n_old
+  // plane_turn from the row's normal of the last step, which is also its bond's
+  // (kernels/bond_normal.hpp), so one turn serves the contact's shear force and the bond's shear
+  // force and moment; rotate_into_plane applies it
   const Dv zero = Dv{} + 0.0, one = zero + 1.0;
-  auto rotate = [&](const V3& v, const V3& n_old) {
-    const Dv c = dot(n_old, n);
-    const Mv ok = c > -0.5;
-    const V3 k = select(ok, cross(n_old, n), V3{zero, zero, zero});
-    const Dv cc = ok ? c : one, inv = ok ? 1.0 / (1.0 + c) : zero + 0.5;
-    const V3 r = cc * v + cross(k, v) + (dot(k, v) * inv) * k;
+  const V3 n_old = load_rows(C.normal, c0);
+  const Dv turn_c = dot(n_old, n);
+  const Mv turn_ok = turn_c > -0.5;
+  const V3 turn_k = select(turn_ok, cross(n_old, n), V3{zero, zero, zero});
+  const Dv turn_cc = turn_ok ? turn_c : one, turn_inv = turn_ok ? 1.0 / (1.0 + turn_c) : zero + 0.5;
+  auto rotate = [&](const V3& v) {
+    const V3 r = turn_cc * v + cross(turn_k, v) + (dot(turn_k, v) * turn_inv) * turn_k;
     const V3 r_t = r - dot(r, n) * n;
     return cs * r_t + sn * cross(n, r_t);
   };
@@ -248,7 +251,7 @@ inline bool pair_block(World& world, size_t c0, uint32_t& broken) {
   const Dv overlap = load_rows(C.ref_gap, c0) - gap;
   const Mv touching = ~(overlap <= 0.0);
   const Dv fn_c = load_rows(C.kn, c0) * overlap;
-  const V3 fs_trial = rotate(load_rows(C.shear_force, c0), load_rows(C.normal, c0)) -
+  const V3 fs_trial = rotate(load_rows(C.shear_force, c0)) -
                       load_rows(C.ks, c0) * d_shear;
   const Dv limit = load_rows(C.friction, c0) * fn_c;
   const Dv fs2 = dot(fs_trial, fs_trial);
@@ -280,15 +283,13 @@ inline bool pair_block(World& world, size_t c0, uint32_t& broken) {
     const Dv I = pi * R * R * R * R / 4.0, A = pi * R * R, J = 2.0 * I;
     const Dv kn = get(B.kn), ks = get(B.ks);
     const Dv fn = kn * A * (get(B.rest_length) - dist);
-    const V3 n_old = get(B.normal);
-    const V3 fs = rotate(get(B.shear_force), n_old) - (ks * A) * d_shear;
+    const V3 fs = rotate(get(B.shear_force)) - (ks * A) * d_shear;
     const Dv mt = get(B.twist_moment) - ks * J * dtheta_t;
-    const V3 mb = rotate(get(B.bend_moment), n_old) - (kn * I) * dtheta_b;
+    const V3 mb = rotate(get(B.bend_moment)) - (kn * I) * dtheta_b;
     put(B.normal_force, fn);
     put(B.shear_force, fs);
     put(B.twist_moment, mt);
     put(B.bend_moment, mb);
-    put(B.normal, n);
     const Dv q = 1.0 / (A * R);
     const Dv inv_area = q * R;
     const Dv axial = -fn * inv_area;
@@ -304,6 +305,7 @@ inline bool pair_block(World& world, size_t c0, uint32_t& broken) {
     for (size_t l = 0; l < kWidth; ++l) {
       if (!bonded[l] || intact[l]) continue;
       B.state[bond.r[l]] = tensile[l] ? BondState::Tensile : BondState::Shear;
+      B.normal[bond.r[l]] = Vec3{n.x[l], n.y[l], n.z[l]};  // the normal it broke with
       B.broke_step[bond.r[l]] = world.clock.step;
       ++broken;
     }

@@ -8,6 +8,7 @@
 #include <cstdint>
 
 #include "ecs/world.hpp"
+#include "kernels/bond_normal.hpp"
 #include "kernels/bond_update.hpp"
 #include "kernels/law_table.hpp"
 
@@ -22,14 +23,19 @@ inline void write_inactive_linear(ContactTable& C, size_t c, const Vec3& n) {
   C.normal_force[c] = 0.0;
 }
 
-// Intact bond row b of pair frame f (pair_motion done): adds its force and moment on body 2 to
-// F and M, or, if it breaks now, sets its state and adds nothing. Returns 1 if it broke.
+// Intact bond row b of pair frame f (pair_motion done), whose normal of the last step is n_old:
+// adds its force and moment on body 2 to F and M, or, if it breaks now, sets its state and adds
+// nothing. Its own normal column gets the new normal if own_normal is set (kernels/bond_normal.hpp)
+// and when it breaks (the crack catalogue reads it). Returns 1 if it broke.
 [[gnu::always_inline]] inline uint32_t add_bond(World& world, size_t b, const PairFrame& f,
-                                                uint32_t p1, uint32_t p2, Vec3& F, Vec3& M) {
+                                                const Vec3& n_old, bool own_normal, uint32_t p1,
+                                                uint32_t p2, Vec3& F, Vec3& M) {
   auto& B = world.bonds;
-  const BondLoad L = update_bond(B, b, f, world.particles.spin[p1], world.particles.spin[p2],
-                                 world.clock.dt);
-  if (L.mode != BondState::Intact) {
+  const BondLoad L = update_bond(B, b, f, n_old, world.particles.spin[p1],
+                                 world.particles.spin[p2], world.clock.dt);
+  const bool broke = L.mode != BondState::Intact;
+  if (own_normal || broke) B.normal[b] = f.normal;
+  if (broke) {
     B.state[b] = L.mode;
     B.broke_step[b] = world.clock.step;
     return 1;
@@ -54,6 +60,8 @@ inline void write_slot(ForceStore& S, size_t slot, const PairFrame& f, const Vec
   const uint32_t a = C.i[c], b = C.j[c];
   const uint32_t bond = world.neighbours.contact_bond[c];
   const bool bonded = bond != kNoBond && B.state[bond] == BondState::Intact;
+  const bool normal_shared = bonded && normal_in_row(C, B, c, bond);
+  const Vec3 row_normal_old = C.normal[c];  // read before the contact law writes this step's
   PairFrame f = pair_geometry(P, a, b);
   const bool touching = C.law[c] != ContactLaw::Linear || !(C.ref_gap[c] - f.gap <= 0.0);
   if (!touching) write_inactive_linear(C, c, f.normal);  // eq. 1.2 step 3: Fn = Fs = 0
@@ -65,7 +73,9 @@ inline void write_slot(ForceStore& S, size_t slot, const PairFrame& f, const Vec
   Vec3 F, M;
   uint32_t broke = 0;
   if (touching) F = apply_contact_law(C, c, f, world.joints);
-  if (bonded) broke = add_bond(world, bond, f, a, b, F, M);
+  if (bonded)
+    broke = add_bond(world, bond, f, normal_shared ? row_normal_old : B.normal[bond],
+                     !normal_shared, a, b, F, M);
   write_slot(S, S.pair_begin + c, f, F, M);
   return broke;
 }

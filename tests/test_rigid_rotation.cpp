@@ -70,3 +70,51 @@ TEST_CASE("a spinning bonded dumbbell conserves angular momentum", "[analytic][b
   CHECK(max_tension < 2.1 * centripetal);
   CHECK(B.state[0] == BondState::Intact);
 }
+
+TEST_CASE("a bond's normal history is the same whether its pair is a candidate or a lone bond",
+          "[bond][neighbours][determinism]") {
+  // A spinning dumbbell whose bond also rings along its axis by +-1.2 um. With a skin of 0.1 um
+  // the pair leaves the candidate list whenever it opens (a lone bond, kernels/bond_normal.hpp:
+  // the bond keeps its own normal) and comes back when it closes (the new row takes the bond's
+  // normal); with a skin of 2R it is a candidate throughout (the normal lives in the row). The
+  // two runs must agree bit for bit, and the short-skin run must have switched both ways.
+  const double R = 0.5e-3, omega = 200.0, ring = 1.0;
+  auto dumbbell = [&](double skin) {
+    World w;
+    w.integration.local_damping = 0.0;
+    w.integration.fixed_dt = 2e-7;
+    w.materials.bond.tensile_strength = w.materials.bond.cohesion = 1e30;
+    w.add_particle({-R, 0, 0}, R);
+    w.add_particle({R, 0, 0}, R);
+    w.neighbours.skin = skin;
+    REQUIRE(install_bonds(w, 1e-9) == 1);
+    const Vec3 spin{0, 0, omega};
+    for (int p = 0; p < 2; ++p) {
+      w.particles.spin[p] = spin;
+      w.particles.velocity[p] = cross(spin, w.particles.position[p]) +
+                                (p == 0 ? -0.5 * ring : 0.5 * ring) * Vec3{1, 0, 0};
+    }
+    return w;
+  };
+  World lone = dumbbell(1e-7), candidate = dumbbell(2 * R);
+  size_t switches = 0;
+  bool was_lone = false;
+  for (int k = 0; k < 20000; ++k) {  // 4 ms: 0.8 rad of rotation, ~500 axial oscillations
+    step(lone);
+    step(candidate);
+    const bool is_lone = !lone.neighbours.lone_bonds.empty();
+    switches += is_lone != was_lone;
+    was_lone = is_lone;
+    REQUIRE(candidate.neighbours.lone_bonds.empty());
+  }
+  CHECK(switches > 100);
+  auto same = [](const Vec3& a, const Vec3& b) { return a.x == b.x && a.y == b.y && a.z == b.z; };
+  for (int p = 0; p < 2; ++p) {
+    CHECK(same(lone.particles.position[p], candidate.particles.position[p]));
+    CHECK(same(lone.particles.spin[p], candidate.particles.spin[p]));
+  }
+  CHECK(same(lone.bonds.shear_force[0], candidate.bonds.shear_force[0]));
+  CHECK(same(lone.bonds.bend_moment[0], candidate.bonds.bend_moment[0]));
+  CHECK(lone.bonds.twist_moment[0] == candidate.bonds.twist_moment[0]);
+  CHECK(norm(candidate.bonds.shear_force[0]) > 0.0);  // the history being compared exists
+}

@@ -116,19 +116,30 @@ size_t intact_bonds(const gf::World& w) {
   return n;
 }
 
-constexpr const char* kCases[] = {"yade", "yade-sorted", "fcc500", "fcc11k", "fcc11k-random",
-                                   "fcc100k", "fcc100k-random"};
+// The specimens by name (bench/bench_specimens.hpp); build returns false if its data file is
+// missing.
+struct Specimen {
+  const char* name;
+  bool (*build)(gf::World&);
+};
+constexpr Specimen kCases[] = {
+    {"yade", [](gf::World& w) { return gf::bench::yade_paper_specimen(w, gf::bench::yade_paper_path(), false); }},
+    {"yade-sorted", [](gf::World& w) { return gf::bench::yade_paper_specimen(w, gf::bench::yade_paper_path(), true); }},
+    {"fcc500", [](gf::World& w) { gf::bench::lattice_specimen(w, 5, 5, 5, 1, true); return true; }},
+    {"fcc11k", [](gf::World& w) { gf::bench::lattice_specimen(w, 14, 14, 14, 1, true); return true; }},
+    {"fcc11k-random", [](gf::World& w) { gf::bench::lattice_specimen(w, 14, 14, 14, 1, false); return true; }},
+    {"fcc100k", [](gf::World& w) { gf::bench::lattice_specimen(w, 29, 29, 30, 1, true); return true; }},
+    {"fcc100k-random", [](gf::World& w) { gf::bench::lattice_specimen(w, 29, 29, 30, 1, false); return true; }},
+};
 
-bool build_case(const std::string& name, gf::World& w) {
-  if (name == "yade") return gf::bench::yade_paper_specimen(w, gf::bench::yade_paper_path(), false);
-  if (name == "yade-sorted") return gf::bench::yade_paper_specimen(w, gf::bench::yade_paper_path(), true);
-  if (name == "fcc500") { gf::bench::lattice_specimen(w, 5, 5, 5, 1, true); return true; }
-  if (name == "fcc11k") { gf::bench::lattice_specimen(w, 14, 14, 14, 1, true); return true; }
-  if (name == "fcc11k-random") { gf::bench::lattice_specimen(w, 14, 14, 14, 1, false); return true; }
-  if (name == "fcc100k") { gf::bench::lattice_specimen(w, 29, 29, 30, 1, true); return true; }
-  if (name == "fcc100k-random") { gf::bench::lattice_specimen(w, 29, 29, 30, 1, false); return true; }
-  return false;
+const Specimen* find_case(const std::string& name) {
+  for (const auto& c : kCases)
+    if (name == c.name) return &c;
+  return nullptr;
 }
+
+// Only names that find_case() knows reach here (main checks them first).
+bool build_case(const std::string& name, gf::World& w) { return find_case(name)->build(w); }
 
 // CPU seconds of the calling thread; at 1 thread it does all the work, so per-system times
 // measured with it do not count the time the thread waited for the CPU.
@@ -147,6 +158,13 @@ constexpr int kChunks = 5;
 struct Chunk {
   double wall = 0.0, cpu = 0.0;
 };
+
+// Steps per chunk for a specimen of n balls: --steps S if given, else about 2e7 ball-steps (at
+// least 100 steps), split into kChunks.
+uint64_t steps_per_chunk(uint64_t steps_arg, size_t n) {
+  const uint64_t steps = steps_arg ? steps_arg : std::max<uint64_t>(100, 20'000'000 / n);
+  return std::max<uint64_t>(1, steps / kChunks);
+}
 
 // Steps through the systems one by one (as step() does after its first step) in kChunks chunks
 // of `per_chunk` steps; t gets each system's thread CPU time per step in the chunk whose systems
@@ -183,8 +201,7 @@ int run_case(const std::string& name, int threads, uint64_t steps_arg) {
     return 0;
   }
   const size_t n = w.particles.size();
-  const uint64_t steps = steps_arg ? steps_arg : std::max<uint64_t>(100, 20'000'000 / n);
-  const uint64_t per_chunk = std::max<uint64_t>(1, steps / kChunks);
+  const uint64_t per_chunk = steps_per_chunk(steps_arg, n);
   for (int k = 0; k < 50; ++k) gf::step(w);  // warm-up (includes the first neighbour build)
   const uint64_t builds0 = w.neighbours.builds;
   std::vector<Chunk> chunks(kChunks);
@@ -253,9 +270,7 @@ int run_interleaved(const std::vector<std::string>& cases, const std::vector<int
       std::fprintf(stderr, "grainfrac_throughput: specimen %s not available\n", cases[c].c_str());
       return 1;
     }
-    const size_t n = runs[c].world.particles.size();
-    const uint64_t steps = steps_arg ? steps_arg : std::max<uint64_t>(100, 20'000'000 / n);
-    runs[c].per_chunk = std::max<uint64_t>(1, steps / kChunks);
+    runs[c].per_chunk = steps_per_chunk(steps_arg, runs[c].world.particles.size());
     runs[c].chunks.assign(threads.size(), {});
     for (int k = 0; k < 50; ++k) gf::step(runs[c].world);
   }
@@ -311,9 +326,9 @@ int main(int argc, char** argv) {
     }
   }
   for (const auto& c : cases)
-    if (std::find(std::begin(kCases), std::end(kCases), c) == std::end(kCases)) {
+    if (!find_case(c)) {
       std::fprintf(stderr, "grainfrac_throughput: unknown case '%s' (expected one of:", c.c_str());
-      for (const char* k : kCases) std::fprintf(stderr, " %s", k);
+      for (const auto& k : kCases) std::fprintf(stderr, " %s", k.name);
       std::fprintf(stderr, ")\n");
       return 2;
     }

@@ -52,7 +52,7 @@ inline Dv sqrt(Dv v) {
   return r;
 }
 
-// Row indices of the 8 lanes, as given and times 3 (the doubles of a Vec3 column; the gathers
+// Row indices of the 8 lanes, as given and times 3 (the doubles of a Vec3 column; the scatters
 // take them as signed 32-bit offsets, so a column may hold up to 2^31 / 3 rows).
 struct Rows {
   alignas(32) uint32_t r[kWidth];

@@ -45,8 +45,9 @@ class PairMemoryFloor {
       c_force_[c] = sum;
       s_force_[c] = s_torque1_[c] = s_torque2_[c] = e;
       if (k == kNoBond) continue;
-      sum += static_cast<double>(B.state[k]) + B.radius[k] + B.rest_length[k] + B.tensile_strength[k] +
-             B.cohesion[k];
+      const BondStrength<double> strength = bond_strength(B, w.materials.bond, k);
+      sum += static_cast<double>(B.state[k]) + B.radius[k] + B.rest_length[k] + strength.tensile +
+             strength.cohesion;
       b_force_[k] = sum;
       b_shear_[k] += e;
       b_twist_[k] += 1e-30;

@@ -8,13 +8,17 @@
 // A table whose members are all columns asserts only_columns after its definition, so a column
 // missing from the list does not compile either. All columns of a table hold one value per row:
 // lengths_agree() tests it, and every operation that changes the row count asserts it
-// afterwards (debug builds; NDEBUG removes the check).
+// afterwards (debug builds; NDEBUG removes the check). The one exception is an OptionalColumn:
+// it is either empty (absent: every row takes one value that its readers know, a material's, say)
+// or holds one value per row; the row operations leave an absent one alone, and append_row()
+// and set_row() take a std::optional for it (a value exactly where the column is present).
 // The tables stay plain structs with named members, so kernels keep reading B.kn[b].
 #pragma once
 #include <cassert>
 #include <concepts>
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <tuple>
 #include <type_traits>
@@ -22,6 +26,23 @@
 #include <vector>
 
 namespace gf {
+
+// A column a table may leave empty (see above): a std::vector with a name that says so.
+template <class T>
+struct OptionalColumn : std::vector<T> {
+  using std::vector<T>::vector;
+};
+
+template <class Column>
+inline constexpr bool is_optional_column = false;
+template <class T>
+inline constexpr bool is_optional_column<OptionalColumn<T>> = true;
+
+// Whether an optional column holds values (a plain column always does).
+template <class Column>
+bool present(const Column& column) {
+  return !is_optional_column<Column> || !column.empty();
+}
 
 // The columns of a table (mutable or const), as a tuple of references to its vectors.
 template <class Table>
@@ -44,12 +65,12 @@ void for_each_column(Table& t, F&& f) {
   std::apply([&](auto&... column) { (f(column), ...); }, columns_of(t));
 }
 
-// True if every column has as many values as the first one.
+// True if every column (every present optional one) has as many values as the first one.
 template <class Table>
 bool lengths_agree(const Table& t) {
   const size_t n = std::get<0>(columns_of(t)).size();
   bool agree = true;
-  for_each_column(t, [&](const auto& column) { agree = agree && column.size() == n; });
+  for_each_column(t, [&](const auto& column) { agree = agree && (!present(column) || column.size() == n); });
   return agree;
 }
 
@@ -70,42 +91,65 @@ void zip_values(Table& t, F&& f, V&&... values) {
   (std::index_sequence_for<V...>{});
 }
 
+// The value a row operation takes for a column: the column's type, or a std::optional of it
+// for an optional column (a value exactly where the column is present).
+template <class Column>
+using row_value_t = std::conditional_t<is_optional_column<Column>, std::optional<typename Column::value_type>,
+                                       typename Column::value_type>;
+
 template <class Column, class V>
-inline constexpr bool exact_value = std::same_as<std::remove_cvref_t<V>, typename Column::value_type>;
+inline constexpr bool exact_value = std::same_as<std::remove_cvref_t<V>, row_value_t<Column>>;
+
+// Calls f(plain value) for a plain column's value or a given optional one.
+template <class Column, class V, class F>
+void with_value(Column&, V&& v, F&& f) {
+  if constexpr (is_optional_column<Column>) {
+    if (v) f(*std::forward<V>(v));
+  } else {
+    f(std::forward<V>(v));
+  }
+}
 
 }  // namespace detail
 
-// Appends one row: one value per column, in list order, each of exactly the column's type.
+// Appends one row: one value per column, in list order, each of exactly the column's type
+// (std::optional for an optional column: a value if and only if it is present).
 template <class Table, class... V>
 void append_row(Table& t, V&&... values) {
   detail::zip_values(
       t,
       []<class C, class X>(C& column, X&& v) {
         static_assert(detail::exact_value<C, X>, "append_row: value type differs from the column's");
-        column.push_back(std::forward<X>(v));
+        detail::with_value(column, std::forward<X>(v),
+                           [&](auto&& x) { column.push_back(std::forward<decltype(x)>(x)); });
       },
       std::forward<V>(values)...);
   check_lengths(t);
 }
 
-// Overwrites row r: one value per column, in list order, each of exactly the column's type.
+// Overwrites row r: one value per column, in list order, each of exactly the column's type
+// (std::optional for an optional column, as in append_row).
 template <class Table, class... V>
 void set_row(Table& t, size_t r, V&&... values) {
   detail::zip_values(
       t,
       [r]<class C, class X>(C& column, X&& v) {
         static_assert(detail::exact_value<C, X>, "set_row: value type differs from the column's");
-        column[r] = std::forward<X>(v);
+        detail::with_value(column, std::forward<X>(v),
+                           [&](auto&& x) { column[r] = std::forward<decltype(x)>(x); });
       },
       std::forward<V>(values)...);
 }
 
-// Row r of `to` becomes a copy of row o of `from` (every column).
+// Row r of `to` becomes a copy of row o of `from` (every column; an optional column where `to`
+// has it).
 template <class Table>
 void copy_row(Table& to, size_t r, const Table& from, size_t o) {
   auto dst = columns_of(to);
   const auto src = columns_of(from);
-  [&]<size_t... k>(std::index_sequence<k...>) { ((std::get<k>(dst)[r] = std::get<k>(src)[o]), ...); }
+  [&]<size_t... k>(std::index_sequence<k...>) {
+    ((present(std::get<k>(dst)) ? void(std::get<k>(dst)[r] = std::get<k>(src)[o]) : void()), ...);
+  }
   (std::make_index_sequence<column_count<Table>>{});
 }
 
@@ -121,27 +165,35 @@ void gather_column(std::vector<T>& column, std::span<const uint32_t> rows) {
 // order (rows strictly increasing drops the others: removal).
 template <class Table>
 void gather_rows(Table& t, std::span<const uint32_t> rows) {
-  for_each_column(t, [&](auto& column) { gather_column(column, rows); });
+  for_each_column(t, [&](auto& column) {
+    if (present(column)) gather_column(column, rows);
+  });
   check_lengths(t);
 }
 
 // Every column to n rows; new rows value-initialised, kept rows unchanged.
 template <class Table>
 void resize_rows(Table& t, size_t n) {
-  for_each_column(t, [n](auto& column) { column.resize(n); });
+  for_each_column(t, [n](auto& column) {
+    if (present(column)) column.resize(n);
+  });
   check_lengths(t);
 }
 
 // Every column to n value-initialised rows (zeros), old contents dropped.
 template <class Table>
 void assign_rows(Table& t, size_t n) {
-  for_each_column(t, [n](auto& column) { column.assign(n, {}); });
+  for_each_column(t, [n](auto& column) {
+    if (present(column)) column.assign(n, {});
+  });
   check_lengths(t);
 }
 
 template <class Table>
 void reserve_rows(Table& t, size_t n) {
-  for_each_column(t, [n](auto& column) { column.reserve(n); });
+  for_each_column(t, [n](auto& column) {
+    if (present(column)) column.reserve(n);
+  });
 }
 
 // Gives back the capacity beyond the rows held (columns that grew by doubling).
@@ -161,13 +213,14 @@ size_t column_bytes(const Table& t) {
   return total;
 }
 
-// Bytes one row takes in the columns (the sum of the column value sizes; no capacity slack).
+// Bytes one row takes in the columns (the sum of the column value sizes; no capacity slack),
+// optional columns absent.
 template <class Table>
 size_t row_bytes() {
   size_t total = 0;
   Table t;
-  for_each_column(t, [&](const auto& column) {
-    total += sizeof(typename std::remove_cvref_t<decltype(column)>::value_type);
+  for_each_column(t, [&]<class C>(const C&) {
+    if constexpr (!is_optional_column<C>) total += sizeof(typename C::value_type);
   });
   return total;
 }

@@ -1,6 +1,8 @@
 // materials.hpp: micro-parameters of the laws, as set by a scene (PFC names in comments).
-// These are the defaults a new contact or bond takes; the per-row columns of ContactTable and
-// BondTable are what the kernels read, so rows may later differ (scatter, temperature, rate).
+// These are the defaults a new contact takes; the per-row columns of ContactTable are what the
+// kernels read, so rows may later differ (scatter, temperature, rate). A bond's stiffnesses,
+// friction angle and moment factor are always its material's, its strengths too unless the bond
+// table has its own (ecs/bonds.hpp).
 #pragma once
 #include <cstdint>
 #include <string>

@@ -61,8 +61,9 @@ struct World {
   // The materials new contacts take during stepping: contact for new ball-ball rows, wall for
   // new ball-wall rows, bond and joint for the stiffness of smooth-joint rows that form across an
   // activated flaw (kernels/joint_planes.hpp); density gives added balls their mass. Set once
-  // by the specimen builder; the rows already in the tables carry their own values (the bonds
-  // their strengths; the bonds' stiffnesses, friction angle and moment factor are the material's).
+  // by the specimen builder; the rows already in the tables carry their own values (the bonds'
+  // stiffnesses, friction angle and moment factor are the material's, and so are their strengths
+  // unless they have their own columns: ecs/bonds.hpp).
   Materials materials;
   IntegrationSettings integration;
   Clock clock;

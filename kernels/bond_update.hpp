@@ -19,14 +19,13 @@
 
 namespace gf {
 
-// A bond's columns as its step reads them.
+// A bond's columns as its step reads them (its strengths apart: update_bond's strength_of).
 template <class R>
 struct BondInput {
   R radius, rest_length;  // section radius (eq. 2.1), stress-free centre distance
   V3<R> shear_force;      // history of the last step
   R twist_moment;
   V3<R> bend_moment;
-  R cohesion, tensile_strength;  // strength (eq. 2.4-2.5)
 };
 
 // Its new history, its load on body 2 and whether it broke.
@@ -71,11 +70,14 @@ template <class R>
 
 // turn: from the bond's normal of the last step to f.normal; w1, w2: the balls' spins (half
 // step), for the relative rotation increment dt (w2 - w1); M: the bond material (its rate law
-// read if Rated).
-template <bool Rated, class R>
+// read if Rated); strength_of(): the bond's strengths (BondStrength<R>: bond_strength(), ecs/
+// bonds.hpp, or the lanes' reader of it), called where the failure test needs them, so that they
+// are not held through the stresses.
+template <bool Rated, class R, class StrengthOf>
 [[gnu::always_inline]] inline BondStep<R> update_bond(const BondInput<R>& b, const PairFrame<R>& f,
                                                       const PlaneTurn<R>& turn, const V3<R>& w1,
-                                                      const V3<R>& w2, double dt, const BondMaterial& M) {
+                                                      const V3<R>& w2, double dt, const BondMaterial& M,
+                                                      const StrengthOf& strength_of) {
   const V3<R> n = f.normal;
   const BondRotation<R> dtheta = bond_rotation(w1, w2, n, dt);  // relative rotation increment
   const BondGeometry<R> g = bond_section(b.radius);
@@ -91,14 +93,15 @@ template <bool Rated, class R>
   s.twist_moment = b.twist_moment - k.ks * J * dtheta.twist;
   s.bend_moment = rotate_into_plane(b.bend_moment, turn, n, f.spin) - k.kn * I * dtheta.bend;
   // eq. 2.4-2.5: peak stresses and failure, at the strengths of this step's loading rate
-  R sigma_c = b.tensile_strength, cohesion = b.cohesion;
+  const BondStresses<R> st =
+      bond_stresses(s.normal_force, s.shear_force, s.twist_moment, s.bend_moment, g, R(M.moment_factor));
+  const BondStrength<R> strength = strength_of();
+  R sigma_c = strength.tensile, cohesion = strength.cohesion;
   if constexpr (Rated) {
     const R factor = bond_rate_factor(f, dtheta, b.radius, dt, M.rate);
     sigma_c = factor * sigma_c;
     cohesion = factor * cohesion;
   }
-  const BondStresses<R> st =
-      bond_stresses(s.normal_force, s.shear_force, s.twist_moment, s.bend_moment, g, R(M.moment_factor));
   const R tau_c = shear_strength(cohesion, R(tan_friction(M.friction_angle)), st.sigma_axial, sigma_c);
   s.failure = bond_failure(st, sigma_c, tau_c);
   s.force = s.normal_force * n + s.shear_force;
@@ -108,8 +111,7 @@ template <bool Rated, class R>
 
 // The scalar row's reader and writer of bond row k.
 inline BondInput<double> bond_input(const BondTable& B, size_t k) {
-  return {B.radius[k],      B.rest_length[k], B.shear_force[k],     B.twist_moment[k],
-          B.bend_moment[k], B.cohesion[k],    B.tensile_strength[k]};
+  return {B.radius[k], B.rest_length[k], B.shear_force[k], B.twist_moment[k], B.bend_moment[k]};
 }
 
 inline void write_history(BondTable& B, size_t k, const BondStep<double>& s) {

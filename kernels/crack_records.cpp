@@ -34,7 +34,8 @@ void record_cracks(World& world) {
     rec.mode = B.state[b];
     rec.sigma = s.sigma;
     rec.tau = s.tau;
-    double tensile = B.tensile_strength[b], cohesion = B.cohesion[b];
+    const BondStrength<double> strength = bond_strength(B, M, b);
+    double tensile = strength.tensile, cohesion = strength.cohesion;
     if (rate_law_on(M.rate)) {
       PairFrame<double> f = pair_geometry(P, p1, p2);
       pair_motion(P, p1, p2, world.clock.dt, f);

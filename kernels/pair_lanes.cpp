@@ -114,6 +114,11 @@ struct BondLanes {
   HWY_INLINE RV3 get(const std::vector<Vec3>& col) const {
     return k.bond_run ? load_rows(col, k.bond.r[0]) : gather(col, k.bond);
   }
+  // The lanes' bond_strength() (ecs/bonds.hpp): the bonds' own strengths, or the material's.
+  HWY_INLINE BondStrength<R> strength(const BondTable& B, const BondMaterial& M) const {
+    if (own_strengths(B)) return {get(B.tensile_strength), get(B.cohesion)};
+    return {R(M.tensile_strength), R(M.cohesion)};
+  }
   template <class Col, class Value>
   HWY_INLINE void put(Col& col, const Value& v) const {
     if (k.bond_run)
@@ -130,11 +135,11 @@ HWY_INLINE uint32_t bonds(World& world, const Block& k, const PairFrame<R>& f, c
                           const RV3& w1, const RV3& w2, RV3& F, RV3& Mb) {
   auto& B = world.bonds;
   const BondLanes io{k};
-  const BondInput<R> in{io.get(B.radius),          io.get(B.rest_length), io.get(B.shear_force),
-                        io.get(B.twist_moment),    io.get(B.bend_moment), io.get(B.cohesion),
-                        io.get(B.tensile_strength)};
+  const BondMaterial& M = world.materials.bond;
+  const BondInput<R> in{io.get(B.radius), io.get(B.rest_length), io.get(B.shear_force),
+                        io.get(B.twist_moment), io.get(B.bend_moment)};
   const BondStep<R> s =  // the material's friction angle is +-0 here (admit)
-      update_bond<Rated>(in, f, turn, w1, w2, world.clock.dt, world.materials.bond);
+      update_bond<Rated>(in, f, turn, w1, w2, world.clock.dt, M, [&] { return io.strength(B, M); });
   io.put(B.normal_force, s.normal_force);
   io.put(B.shear_force, s.shear_force);
   io.put(B.twist_moment, s.twist_moment);

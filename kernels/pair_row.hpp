@@ -41,9 +41,10 @@ template <bool Rated>
                                                 const Vec3& n_old, bool own_normal, uint32_t p1, uint32_t p2,
                                                 Vec3& F, Vec3& M) {
   auto& B = world.bonds;
-  const BondStep<double> s =
-      update_bond<Rated>(bond_input(B, b), f, plane_turn(n_old, f.normal), world.particles.spin[p1],
-                         world.particles.spin[p2], world.clock.dt, world.materials.bond);
+  const BondMaterial& material = world.materials.bond;
+  const BondStep<double> s = update_bond<Rated>(
+      bond_input(B, b), f, plane_turn(n_old, f.normal), world.particles.spin[p1], world.particles.spin[p2],
+      world.clock.dt, material, [&] { return bond_strength(B, material, b); });
   write_history(B, b, s);
   const BondState mode = failure_mode(s.failure);
   const bool broke = mode != BondState::Intact;

@@ -1,7 +1,10 @@
 // bonding.cpp: bond installation between near neighbours. With a strength scatter in the
 // material ([extensions.heterogeneity]) each bond's strengths take their own factors, a function
-// of the seed and the two balls' stable ids (scenes/strength_scatter.hpp).
+// of the seed and the two balls' stable ids (scenes/strength_scatter.hpp), in the bonds' own
+// strength columns; without one the bonds take the material's strengths (ecs/bonds.hpp).
 #include "scenes/bonding.hpp"
+
+#include <optional>
 
 #include "ecs/columns.hpp"
 #include "kernels/parallel_bond.hpp"
@@ -15,6 +18,13 @@ size_t install_bonds(World& world, const BondMaterial& M, double gap_tolerance) 
   const auto& P = world.particles;
   const auto& C = world.contacts;
   auto& B = world.bonds;
+  // Own strength columns (ecs/bonds.hpp) where the new bonds' strengths are not all the world's
+  // bond material's, or the bonds have them already.
+  const BondMaterial& world_material = world.materials.bond;
+  const bool own = own_strengths(B) || M.scatter.distribution != StrengthScatter::None ||
+                   M.tensile_strength != world_material.tensile_strength ||
+                   M.cohesion != world_material.cohesion;
+  if (own) give_own_strengths(B, world_material);
   size_t added = 0;
   for (size_t c = 0; c < C.size(); ++c) {
     const uint32_t a = C.i[c], b = C.j[c];
@@ -31,8 +41,9 @@ size_t install_bonds(World& world, const BondMaterial& M, double gap_tolerance) 
     }
     // i, j, state, radius; the strengths; rest length; stress-free F_n, F_s, M_t, M_b; normal
     // (ecs/bonds.hpp column order)
-    append_row(B, a, b, BondState::Intact, g.radius, tensile, cohesion, dist, 0.0, Vec3{}, 0.0, Vec3{},
-               (1.0 / dist) * d);
+    const auto own_value = [own](double v) { return own ? std::optional(v) : std::nullopt; };
+    append_row(B, a, b, BondState::Intact, g.radius, own_value(tensile), own_value(cohesion), dist, 0.0,
+               Vec3{}, 0.0, Vec3{}, (1.0 / dist) * d);
     ++added;
   }
   // The columns grew by doubling; give back the unused capacity (up to half of each column).

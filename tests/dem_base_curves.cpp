@@ -91,6 +91,7 @@ void scatter_bond_strengths(World& world, const BondScatter& scatter) {
   if (scatter.sigma_ln <= 0.0) return;
   SeededRandom random(scatter.seed);
   BondTable& b = world.bonds;
+  give_own_strengths(b, world.materials.bond);
   const double s = scatter.sigma_ln;
   for (size_t k = 0; k < b.size(); ++k) {
     const double w = std::exp(s * random.normal() - 0.5 * s * s);

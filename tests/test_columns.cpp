@@ -1,8 +1,10 @@
 // test_columns.cpp: the row operations derived from each table's column list (ecs/columns.hpp):
-// append, set, copy and gather move whole rows; every table keeps one value per row in every
-// column through building, stepping, breaking, permuting, removing and flaw activation; the
-// byte count follows the capacity of every column.
+// append, set, copy and gather move whole rows; an optional column stays absent or holds one
+// value per row; every table keeps one value per row in every column through building, stepping,
+// breaking, permuting, removing and flaw activation; the byte count follows the capacity of every
+// column.
 #include <catch2/catch.hpp>
+#include <optional>
 
 #include "ecs/columns.hpp"
 #include "scenes/box_specimen.hpp"
@@ -49,6 +51,47 @@ TEST_CASE("append, set, copy and gather move whole rows", "[unit][ecs]") {
   CHECK(lengths_agree(t));
   CHECK(t.size() == 5);
   CHECK(t.kn[4] == 0.0);
+}
+
+TEST_CASE("an optional column is absent or holds one value per row", "[unit][ecs]") {
+  // The bond strengths are optional columns (ecs/bonds.hpp): absent in one table, own in the other.
+  BondTable absent, own;
+  for (uint32_t k = 0; k < 3; ++k) {
+    const double d = 1.0 * k;
+    // i, j, state, radius, the strengths, rest length, F_n, F_s, M_t, M_b, normal
+    append_row(absent, k, k + 1, BondState::Intact, d, std::optional<double>{}, std::optional<double>{}, d, d,
+               Vec3{}, d, Vec3{}, Vec3{});
+    append_row(own, k, k + 1, BondState::Intact, d, std::optional(10.0 * k), std::optional(20.0 * k), d, d,
+               Vec3{}, d, Vec3{}, Vec3{});
+  }
+  REQUIRE(lengths_agree(absent));
+  REQUIRE(lengths_agree(own));
+  CHECK_FALSE(own_strengths(absent));
+  CHECK(own_strengths(own));
+  BondMaterial M;
+  M.tensile_strength = 5.0;
+  M.cohesion = 6.0;
+  CHECK(bond_strength(absent, M, 2).tensile == 5.0);
+  CHECK(bond_strength(absent, M, 2).cohesion == 6.0);
+  CHECK(bond_strength(own, M, 2).tensile == 20.0);
+  CHECK(bond_strength(own, M, 2).cohesion == 40.0);
+  const std::vector<uint32_t> rows = {2, 0};
+  gather_rows(absent, rows);
+  gather_rows(own, rows);
+  CHECK(absent.tensile_strength.empty());
+  CHECK(own.tensile_strength == std::vector<double>{20.0, 0.0});
+  resize_rows(absent, 5);
+  resize_rows(own, 5);
+  CHECK(lengths_agree(absent));
+  CHECK(absent.cohesion.empty());
+  CHECK(own.cohesion.size() == 5);
+  give_own_strengths(absent, M);  // per-bond values from here on, starting at the material's
+  CHECK(own_strengths(absent));
+  CHECK(absent.tensile_strength == std::vector<double>(5, 5.0));
+  shrink_rows_to_fit(absent);  // row_bytes counts a row without its optional columns
+  CHECK(column_bytes(absent) == 5 * (row_bytes<BondTable>() + 2 * sizeof(double)));
+  own.cohesion.pop_back();  // a present optional column of another length
+  CHECK_FALSE(lengths_agree(own));
 }
 
 TEST_CASE("lengths_agree finds a column of another length", "[unit][ecs]") {

@@ -41,6 +41,17 @@ World lattice(const std::string& heterogeneity) {
   return w;
 }
 
+// Every bond's sigma_c and c_bar as the laws read them (bond_strength: its own or the material's).
+std::vector<double> strengths_read(const World& w) {
+  std::vector<double> s;
+  for (size_t b = 0; b < w.bonds.size(); ++b) {
+    const BondStrength<double> k = bond_strength(w.bonds, w.materials.bond, b);
+    s.push_back(k.tensile);
+    s.push_back(k.cohesion);
+  }
+  return s;
+}
+
 // The factors of one strength: each bond's strength over the material's.
 std::vector<double> factors(const std::vector<double>& strength, double material) {
   std::vector<double> w;
@@ -191,12 +202,13 @@ TEST_CASE("m -> infinity and sd -> 0 give the unscattered strengths bit for bit"
   // m = 1e18: (-ln(1 - U))^(1/m) = exp(1e-18 ln(.)) rounds to 1 for |ln(.)| < 37 (every U of 53
   // bits), and Gamma(1 + 1e-18) = Gamma(1) = 1. s = 0: w = 1 + 0 z = 1.
   const World plain = lattice("");
+  CHECK_FALSE(own_strengths(plain.bonds));  // no scatter: the material's strengths, no columns
   for (const char* table : {"[extensions.heterogeneity]\nweibull_modulus = 1e18\n",
                             "[extensions.heterogeneity]\ndistribution = \"gaussian\"\nsd_ratio = 0\n"}) {
     CAPTURE(table);
     const World w = lattice(table);
     CHECK(w.materials.bond.scatter.distribution != StrengthScatter::None);
-    CHECK(test::same_bits(w.bonds.tensile_strength, plain.bonds.tensile_strength));
-    CHECK(test::same_bits(w.bonds.cohesion, plain.bonds.cohesion));
+    CHECK(own_strengths(w.bonds));
+    CHECK(test::same_bits(strengths_read(w), strengths_read(plain)));
   }
 }

@@ -35,7 +35,8 @@ SceneDescription scaled_specimen(SceneDescription scene, double factor) {
 void assign_micro_parameters(World& w, const MicroParameters& from, const MicroParameters& to) {
   // kn ~ modulus (eqs. 1.1, 2.2), ks = kn / kappa; forces and moments follow their stiffness.
   // The bonds' stiffnesses are the material's (kernels/parallel_bond.hpp bond_stiffness), set
-  // by apply_micro_parameters below.
+  // by apply_micro_parameters below, and so are their strengths unless they have their own
+  // (ecs/bonds.hpp), which scale with the material's.
   const double contact_n = to.contact_modulus / from.contact_modulus;
   const double contact_s = contact_n * from.contact_stiffness_ratio / to.contact_stiffness_ratio;
   ContactTable& C = w.contacts;
@@ -56,9 +57,11 @@ void assign_micro_parameters(World& w, const MicroParameters& from, const MicroP
   const double bond_s = bond_n * from.bond_stiffness_ratio / to.bond_stiffness_ratio;
   const double tensile = to.tensile_strength / from.tensile_strength, cohesion = to.cohesion / from.cohesion;
   BondTable& B = w.bonds;
+  if (own_strengths(B)) {
+    for (double& s : B.tensile_strength) s *= tensile;
+    for (double& s : B.cohesion) s *= cohesion;
+  }
   for (size_t b = 0; b < B.size(); ++b) {
-    B.tensile_strength[b] *= tensile;
-    B.cohesion[b] *= cohesion;
     B.normal_force[b] *= bond_n;
     B.shear_force[b] *= bond_s;
     B.twist_moment[b] *= bond_s;  // twist: ks J

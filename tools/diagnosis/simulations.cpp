@@ -39,6 +39,7 @@ void apply_run_materials(World& w, const SceneDescription& packing, const SceneD
   w.materials.wall.seating_softness = m.wall.seating_softness;
   if (m.bond.scatter.distribution == StrengthScatter::None) return;
   BondTable& B = w.bonds;
+  give_own_strengths(B, w.materials.bond);
   for (size_t b = 0; b < B.size(); ++b) {
     const StrengthFactors f =
         strength_factors(m.bond.scatter, w.particles.id[B.i[b]], w.particles.id[B.j[b]]);

@@ -8,7 +8,6 @@
 // A bond that breaks writes zero force from this step on; its last forces stay in its row until
 // record_cracks() has catalogued them.
 #include <algorithm>
-#include <atomic>
 #include <mutex>
 
 #include <tbb/parallel_for.h>
@@ -20,14 +19,12 @@
 namespace gf {
 namespace {
 
-// Lone bonds k0 .. k1 (rows of NeighbourState::lone_bonds), each in its own slot; returns how
-// many broke.
+// Lone bonds k0 .. k1 (rows of NeighbourState::lone_bonds), each in its own slot.
 template <bool Rated>
-uint32_t lone_bond_forces(World& world, size_t k0, size_t k1) {
+void lone_bond_forces(World& world, size_t k0, size_t k1) {
   const auto& P = world.particles;
   const auto& B = world.bonds;
   auto& S = world.store;
-  uint32_t broken = 0;
   for (size_t k = k0; k != k1; ++k) {
     const uint32_t bond = world.neighbours.lone_bonds[k];
     const size_t slot = S.lone_bond_begin + k;
@@ -39,10 +36,9 @@ uint32_t lone_bond_forces(World& world, size_t k0, size_t k1) {
     PairFrame f = pair_geometry(P, a, b);
     pair_motion(P, a, b, world.clock.dt, f);
     Vec3 F, M;
-    broken += add_bond<Rated>(world, bond, f, B.normal[bond], true, a, b, F, M);
+    add_bond<Rated>(world, bond, f, B.normal[bond], true, a, b, F, M);
     write_slot(S, slot, f, F, M);
   }
-  return broken;
 }
 
 // Breaks are rare (a few per step at most), so one lock for all worlds costs nothing measurable.
@@ -55,26 +51,23 @@ void note_broken_bond(World& world, size_t b) {
   world.bonds_broken_this_step.push_back(static_cast<uint32_t>(b));
 }
 
-uint32_t compute_pair_forces(World& world) {
+void compute_pair_forces(World& world) {
   const auto& C = world.contacts;
   world.bonds_broken_this_step.clear();
   const auto& lone_bonds = world.neighbours.lone_bonds;
-  std::atomic<uint32_t> broken{0};
   const size_t width = lanes::width(), blocks = (C.size() + width - 1) / width;
   const size_t grain = 1024 / width;  // blocks of about 1024 rows per task
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, blocks, grain), [&](const auto& range) {
-    const uint32_t broken_here = lanes::pair_blocks(world, range.begin(), range.end());
-    if (broken_here) broken.fetch_add(broken_here, std::memory_order_relaxed);
-  });
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, blocks, grain),
+                    [&](const auto& range) { lanes::pair_blocks(world, range.begin(), range.end()); });
   const bool rated = rate_law_on(world.materials.bond.rate);
   tbb::parallel_for(tbb::blocked_range<size_t>(0, lone_bonds.size(), 256), [&](const auto& range) {
-    const uint32_t broken_here = rated ? lone_bond_forces<true>(world, range.begin(), range.end())
-                                       : lone_bond_forces<false>(world, range.begin(), range.end());
-    if (broken_here) broken.fetch_add(broken_here, std::memory_order_relaxed);
+    if (rated)
+      lone_bond_forces<true>(world, range.begin(), range.end());
+    else
+      lone_bond_forces<false>(world, range.begin(), range.end());
   });
   // The tasks listed their breaks in the order they ran; ascending order does not depend on it.
   std::sort(world.bonds_broken_this_step.begin(), world.bonds_broken_this_step.end());
-  return broken.load();
 }
 
 }  // namespace gf

@@ -41,7 +41,7 @@ namespace gf::lanes::HWY_NAMESPACE {
 #if HWY_TARGET == HWY_SCALAR || HWY_TARGET == HWY_EMU128
 inline constexpr size_t kWidth = 1;
 template <bool Rated>
-HWY_INLINE bool block(World&, size_t, uint32_t&) {
+HWY_INLINE bool block(World&, size_t) {
   return false;
 }
 #else
@@ -161,16 +161,11 @@ HWY_INLINE uint32_t bonds(World& world, const Block& k, const PairFrame<R>& f, c
   return broke_lanes;
 }
 
-// Lists the bonds of the lanes set in broke_lanes (note_broken_bond) and returns how many. Called
-// once the block's slots are written, so that no lane value lives across the call.
-HWY_INLINE uint32_t list_breaks(World& world, const Block& k, uint32_t broke_lanes) {
-  uint32_t broken = 0;
-  for (size_t l = 0; l < kWidth; ++l) {
-    if (!(broke_lanes >> l & 1u)) continue;
-    note_broken_bond(world, k.bond.r[l]);
-    ++broken;
-  }
-  return broken;
+// Lists the bonds of the lanes set in broke_lanes (note_broken_bond). Called once the block's
+// slots are written, so that no lane value lives across the call.
+HWY_INLINE void list_breaks(World& world, const Block& k, uint32_t broke_lanes) {
+  for (size_t l = 0; l < kWidth; ++l)
+    if (broke_lanes >> l & 1u) note_broken_bond(world, k.bond.r[l]);
 }
 
 // The slots of the lanes; a row neither touching nor bonded clears its slot.
@@ -183,7 +178,7 @@ HWY_INLINE void write_slots(ForceStore& S, size_t s0, const PairFrame<R>& f, con
 }
 
 template <bool Rated>
-HWY_INLINE bool block(World& world, size_t c0, uint32_t& broken) {
+HWY_INLINE bool block(World& world, size_t c0) {
   Block k;
   if (!admit(world, c0, k)) return false;
   PairFrame<R> f;
@@ -198,35 +193,35 @@ HWY_INLINE bool block(World& world, size_t c0, uint32_t& broken) {
   RV3 F = contact(C, c0, f, turn, overlap), Mb{};
   const uint32_t broke_lanes = any(k.bonded) ? bonds<Rated>(world, k, f, turn, w1, w2, F, Mb) : 0;
   write_slots(world.store, world.store.pair_begin + c0, f, F, Mb, !(overlap <= 0.0) || k.bonded);
-  if (broke_lanes) broken += list_breaks(world, k, broke_lanes);
+  if (broke_lanes) list_breaks(world, k, broke_lanes);
   return true;
 }
 #endif  // a target with lanes
 
 // Blocks k0 .. k1 with the rate-independent bond law or the rated one (kernels/bond_update.hpp).
 template <bool Rated>
-uint32_t blocks(World& world, size_t k0, size_t k1) {
+void blocks(World& world, size_t k0, size_t k1) {
   const size_t rows = world.contacts.size();
-  uint32_t broken = 0;
   if constexpr (kWidth == 1) {  // the fallback: blocks are rows
-    for (size_t c = k0; c != k1; ++c) broken += pair_row<Rated>(world, c);
-    return broken;
+    for (size_t c = k0; c != k1; ++c) pair_row<Rated>(world, c);
+    return;
   }
   for (size_t k = k0; k != k1; ++k) {
     const size_t c0 = k * kWidth, c1 = std::min(c0 + kWidth, rows);
-    if (c1 - c0 == kWidth && block<Rated>(world, c0, broken)) continue;
-    for (size_t c = c0; c != c1; ++c) broken += pair_row<Rated>(world, c);
+    if (c1 - c0 == kWidth && block<Rated>(world, c0)) continue;
+    for (size_t c = c0; c != c1; ++c) pair_row<Rated>(world, c);
   }
-  return broken;
 }
 
-bool run_block(World& world, size_t c0, uint32_t& broken) {
-  return rate_law_on(world.materials.bond.rate) ? block<true>(world, c0, broken)
-                                                : block<false>(world, c0, broken);
+bool run_block(World& world, size_t c0) {
+  return rate_law_on(world.materials.bond.rate) ? block<true>(world, c0) : block<false>(world, c0);
 }
 
-uint32_t run_blocks(World& world, size_t k0, size_t k1) {
-  return rate_law_on(world.materials.bond.rate) ? blocks<true>(world, k0, k1) : blocks<false>(world, k0, k1);
+void run_blocks(World& world, size_t k0, size_t k1) {
+  if (rate_law_on(world.materials.bond.rate))
+    blocks<true>(world, k0, k1);
+  else
+    blocks<false>(world, k0, k1);
 }
 
 size_t lane_width() { return kWidth; }
@@ -243,12 +238,8 @@ HWY_EXPORT(run_block);
 HWY_EXPORT(lane_width);
 HWY_EXPORT(lane_target);
 
-uint32_t pair_blocks(World& world, size_t k0, size_t k1) {
-  return HWY_DYNAMIC_DISPATCH(run_blocks)(world, k0, k1);
-}
-bool pair_block(World& world, size_t c0, uint32_t& broken) {
-  return HWY_DYNAMIC_DISPATCH(run_block)(world, c0, broken);
-}
+void pair_blocks(World& world, size_t k0, size_t k1) { HWY_DYNAMIC_DISPATCH(run_blocks)(world, k0, k1); }
+bool pair_block(World& world, size_t c0) { return HWY_DYNAMIC_DISPATCH(run_block)(world, c0); }
 size_t width() { return HWY_DYNAMIC_DISPATCH(lane_width)(); }
 const char* target_name() { return hwy::TargetName(HWY_DYNAMIC_DISPATCH(lane_target)()); }
 int64_t compiled_targets() { return HWY_TARGETS; }

@@ -11,14 +11,15 @@
 namespace gf::lanes {
 
 // Blocks k0 .. k1-1: each in the lanes if it can be (see pair_block), else row by row
-// (kernels/pair_row.hpp); the last block may be short. Returns the number of bonds that broke.
-uint32_t pair_blocks(World& world, size_t k0, size_t k1);
+// (kernels/pair_row.hpp); the last block may be short. The bonds that break are listed
+// (note_broken_bond, kernels/pair_row.hpp).
+void pair_blocks(World& world, size_t k0, size_t k1);
 
 // Rows c0 .. c0+W-1 in the lanes. Returns false, having written nothing, unless they are all
 // linear contacts whose bond, if intact, has zero friction angle and whose spin angles are
 // within the polynomial bound of spin_turn(); otherwise writes the rows as the scalar row
-// does and adds the bonds that broke to broken.
-bool pair_block(World& world, size_t c0, uint32_t& broken);
+// does and lists the bonds that broke.
+bool pair_block(World& world, size_t c0);
 
 // The chosen target: its lane width W and Highway's name for it ("AVX3", "AVX2", "SSE4",
 // "EMU128").

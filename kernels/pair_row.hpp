@@ -32,14 +32,13 @@ inline void write_inactive_linear(ContactTable& C, size_t c, const Vec3& n) {
 }
 
 // Intact bond row b of pair frame f (pair_motion done), whose normal of the last step is n_old:
-// adds its force and moment on body 2 to F and M, or, if it breaks now, sets its state and adds
-// nothing. Its own normal column gets the new normal if own_normal is set (kernels/bond_normal.hpp)
-// and when it breaks (the crack catalogue reads it). Returns 1 if it broke (and lists it:
-// note_broken_bond).
+// adds its force and moment on body 2 to F and M, or, if it breaks now, sets its state, lists it
+// (note_broken_bond) and adds nothing. Its own normal column gets the new normal if own_normal is
+// set (kernels/bond_normal.hpp) and when it breaks (the crack catalogue reads it).
 template <bool Rated>
-[[gnu::always_inline]] inline uint32_t add_bond(World& world, size_t b, const PairFrame<double>& f,
-                                                const Vec3& n_old, bool own_normal, uint32_t p1, uint32_t p2,
-                                                Vec3& F, Vec3& M) {
+[[gnu::always_inline]] inline void add_bond(World& world, size_t b, const PairFrame<double>& f,
+                                            const Vec3& n_old, bool own_normal, uint32_t p1, uint32_t p2,
+                                            Vec3& F, Vec3& M) {
   auto& B = world.bonds;
   const BondMaterial& material = world.materials.bond;
   const BondStep<double> s = update_bond<Rated>(
@@ -52,11 +51,10 @@ template <bool Rated>
   if (broke) {
     B.state[b] = mode;
     note_broken_bond(world, b);
-    return 1;
+    return;
   }
   F += s.force;
   M += s.moment;
-  return 0;
 }
 
 // Slot of a pair or lone bond: force F on body 2 and moment M on body 2, acting at x_c.
@@ -64,9 +62,9 @@ inline void write_slot(ForceStore& S, size_t slot, const PairFrame<double>& f, c
   S.set(slot, F, torque_on_1(f, F, M), torque_on_2(f, F, M));
 }
 
-// Contact row c; returns 1 if its bond broke this step.
+// Contact row c (a bond that breaks is listed: note_broken_bond).
 template <bool Rated>
-[[gnu::always_inline]] inline uint32_t pair_row(World& world, size_t c) {
+[[gnu::always_inline]] inline void pair_row(World& world, size_t c) {
   const auto& P = world.particles;
   auto& C = world.contacts;
   const auto& B = world.bonds;
@@ -81,21 +79,22 @@ template <bool Rated>
   if (!touching) write_inactive_linear(C, c, f.normal);  // eq. 1.2 step 3: Fn = Fs = 0
   if (!touching && !bonded) {
     S.clear(S.pair_begin + c);
-    return 0;
+    return;
   }
   pair_motion(P, a, b, world.clock.dt, f);
   Vec3 F, M;
-  uint32_t broke = 0;
   if (touching) F = apply_contact_law(C, c, f, world.joints);
   if (bonded)
-    broke = add_bond<Rated>(world, bond, f, normal_shared ? row_normal_old : B.normal[bond], !normal_shared,
-                            a, b, F, M);
+    add_bond<Rated>(world, bond, f, normal_shared ? row_normal_old : B.normal[bond], !normal_shared, a, b, F,
+                    M);
   write_slot(S, S.pair_begin + c, f, F, M);
-  return broke;
 }
 
-inline uint32_t pair_row(World& world, size_t c) {
-  return rate_law_on(world.materials.bond.rate) ? pair_row<true>(world, c) : pair_row<false>(world, c);
+inline void pair_row(World& world, size_t c) {
+  if (rate_law_on(world.materials.bond.rate))
+    pair_row<true>(world, c);
+  else
+    pair_row<false>(world, c);
 }
 
 }  // namespace gf

@@ -20,8 +20,9 @@ void integrate(World& world);
 bool update_neighbours(World& world);
 // 2. Ball-ball contact forces (law per contact, kernels/law_table.hpp) and parallel-bond forces
 //    and breakage into the force store, one work item per candidate pair (a bonded pair's frame
-//    is shared by its two laws); returns the number of bonds that broke this step.
-uint32_t compute_pair_forces(World& world);
+//    is shared by its two laws); lists the bonds that broke this step in
+//    world.bonds_broken_this_step (ascending), which is also their count.
+void compute_pair_forces(World& world);
 // 3. Appends the bonds broken this step to the crack catalogue (ascending bond index).
 void record_cracks(World& world);
 // 4. Ball-wall contact forces into the force store (same linear law as ball-ball).

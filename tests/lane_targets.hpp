@@ -82,10 +82,9 @@ inline World copies(const World& one, int n, double spacing) {
 inline bool lanes_take_all_rows(const World& w) {
   World copy = w;
   const size_t width = lanes::width(), rows = copy.contacts.size();
-  uint32_t broken = 0;
   if (rows == 0 || rows % width != 0) return false;
   for (size_t c0 = 0; c0 < rows; c0 += width)
-    if (!lanes::pair_block(copy, c0, broken)) return false;
+    if (!lanes::pair_block(copy, c0)) return false;
   return true;
 }
 
@@ -94,7 +93,8 @@ bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
 }
 
-// Whether two worlds agree bit for bit in every column the pair kernel writes.
+// Whether two worlds agree bit for bit in every column the pair kernel writes, and list the same
+// broken bonds in the same order.
 inline bool same_pair_outputs(const World& a, const World& b) {
   const auto &C = a.contacts, &D = b.contacts;
   const auto &B = a.bonds, &E = b.bonds;
@@ -122,24 +122,24 @@ inline BlocksAgainstRows blocks_against_rows(World w, int steps, const std::vect
   World scalar, lane_world;  // assigned each step (their columns keep their storage)
   for (int k = 0; k < steps; ++k) {
     scalar = w;
-    uint32_t broken_scalar = 0;
+    scalar.bonds_broken_this_step.clear();  // the rows list this step's breaks (note_broken_bond)
     const size_t rows = w.contacts.size();
-    for (size_t c = 0; c < rows; ++c) broken_scalar += pair_row(scalar, c);
+    for (size_t c = 0; c < rows; ++c) pair_row(scalar, c);
     for (size_t t = 0; t < targets.size(); ++t) {
       const OnTarget on(targets[t]);
       const size_t width = lanes::width();
       lane_world = w;
-      uint32_t broken_lanes = 0;
+      lane_world.bonds_broken_this_step.clear();
       for (size_t c0 = 0; c0 < rows; c0 += width) {
-        if (c0 + width <= rows && lanes::pair_block(lane_world, c0, broken_lanes)) {
+        if (c0 + width <= rows && lanes::pair_block(lane_world, c0)) {
           ++r.lane_blocks[t];
           continue;
         }
-        for (size_t c = c0; c < std::min(rows, c0 + width); ++c) broken_lanes += pair_row(lane_world, c);
+        for (size_t c = c0; c < std::min(rows, c0 + width); ++c) pair_row(lane_world, c);
       }
-      r.steps_differing[t] += broken_scalar != broken_lanes || !same_pair_outputs(scalar, lane_world);
+      r.steps_differing[t] += !same_pair_outputs(scalar, lane_world);
     }
-    r.broken += broken_scalar;
+    r.broken += scalar.bonds_broken_this_step.size();
     const auto& C = scalar.contacts;
     for (size_t c = 0; c < rows; ++c)
       r.sliding += C.normal_force[c] > 0.0 && norm(C.shear_force[c]) >= C.friction[c] * C.normal_force[c];

@@ -39,7 +39,7 @@ class PairMemoryFloor {
       const uint32_t a = C.i[c], b = C.j[c], k = bond_of[c];
       sum += P.position[a].x + P.position[b].x + P.velocity[a].x + P.velocity[b].x + P.spin[a].x +
              P.spin[b].x + P.radius[a] + P.radius[b];
-      sum += static_cast<double>(C.law[c]) + C.kn[c] + C.ks[c] + C.friction[c] + C.ref_gap[c];
+      sum += static_cast<double>(C.law[c]) + C.kn[c] + C.ks[c] + C.ref_gap[c];
       c_shear_[c] += e;
       c_normal_[c] += e;
       c_force_[c] = sum;

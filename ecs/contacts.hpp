@@ -1,12 +1,15 @@
 // contacts.hpp: ball-ball and ball-wall contact tables (candidate pairs of the neighbour list).
 // A row exists for every candidate pair within the skin; it is active (carries force) when its
 // gap is at most the reference gap. History (shear force, last normal, reference gap) is carried
-// across neighbour-list rebuilds by merging on the sorted (i, j) key.
+// across neighbour-list rebuilds by merging on the sorted (i, j) key. A ball-ball row's friction
+// is no column: contact_friction() below reads it from the row's material or joint plane.
 #pragma once
 #include <cstdint>
 #include <vector>
 
 #include "ecs/columns.hpp"
+#include "ecs/joints.hpp"
+#include "ecs/materials.hpp"
 #include "ecs/vec3.hpp"
 
 namespace gf {
@@ -18,7 +21,6 @@ struct ContactTable {
   std::vector<uint32_t> i, j;        // (n) dense particle indices, i < j, rows sorted by (i, j)
   std::vector<ContactLaw> law;       // (n) which law computes this contact
   std::vector<double> kn, ks;        // (n) normal / shear stiffness, N/m (deformability, eq. 1.1)
-  std::vector<double> friction;      // (n) Coulomb coefficient mu
   std::vector<double> ref_gap;       // (n) PFC rgap g_r, m: overlap delta = g_r - g
   std::vector<Vec3> shear_force;     // (n) accumulated shear force on body 2, N (history)
   std::vector<Vec3> normal;          // (n) contact normal of the last step (history, for rotation)
@@ -28,11 +30,17 @@ struct ContactTable {
   size_t size() const { return i.size(); }
   // Every column, in row-value order (ecs/columns.hpp derives the row operations from it).
   static auto columns(auto& t) {
-    return std::tie(t.i, t.j, t.law, t.kn, t.ks, t.friction, t.ref_gap, t.shear_force, t.normal, t.joint,
-                    t.normal_force);
+    return std::tie(t.i, t.j, t.law, t.kn, t.ks, t.ref_gap, t.shear_force, t.normal, t.joint, t.normal_force);
   }
 };
 static_assert(only_columns<ContactTable>, "every ContactTable member is listed in columns()");
+
+// The Coulomb coefficient mu of ball-ball row c: the contact material M's for a linear row, its
+// joint plane's (J) for a smooth joint.
+inline double contact_friction(const ContactTable& C, const ContactMaterial& M, const JointPlaneTable& J,
+                               size_t c) {
+  return C.law[c] == ContactLaw::SmoothJoint ? J.friction[C.joint[c]] : M.friction;
+}
 
 struct WallContactTable {
   std::vector<uint32_t> ball, wall;  // (n) dense particle index, wall index; sorted by (ball, wall)

@@ -79,8 +79,7 @@ void make_smooth_joint(World& world, size_t c, size_t jp, double ref_separation,
   C.law[c] = ContactLaw::SmoothJoint;
   C.joint[c] = static_cast<uint32_t>(jp);
   C.kn[c] = s.kn;
-  C.ks[c] = s.ks;
-  C.friction[c] = world.joints.friction[jp];
+  C.ks[c] = s.ks;                 // its friction is the plane's (contact_friction)
   C.ref_gap[c] = ref_separation;  // the SJ row keeps u_ref in the reference-gap column
   C.shear_force[c] = shear;
   C.normal[c] = nj;

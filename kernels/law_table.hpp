@@ -26,18 +26,19 @@ namespace gf {
 inline constexpr std::array<std::string_view, 2> kContactLawNames = {"linear", "smooth_joint"};
 
 // Computes the force on body 2 for contact row c from its pair frame (pair_motion done) and
-// updates the row's history columns.
+// updates the row's history columns; M: the contact material (the friction of a linear row).
 [[gnu::always_inline]] inline Vec3 apply_contact_law(ContactTable& C, size_t c, const PairFrame<double>& f,
+                                                     const ContactMaterial& M,
                                                      const JointPlaneTable& joints) {
+  const double mu = contact_friction(C, M, joints, c);
   switch (C.law[c]) {
     case ContactLaw::SmoothJoint: {
       const uint32_t jp = C.joint[c];
       Vec3 nj = joints.normal[jp];
       if (dot(nj, f.normal) < 0.0) nj = -nj;
       const double u = dot(f.branch, nj);
-      const SmoothJointForce r =
-          smooth_joint_law(C.kn[c], C.ks[c], C.friction[c], std::tan(joints.dilation[jp]), C.ref_gap[c] - u,
-                           nj, C.shear_force[c], f.d_delta);
+      const SmoothJointForce r = smooth_joint_law(C.kn[c], C.ks[c], mu, std::tan(joints.dilation[jp]),
+                                                  C.ref_gap[c] - u, nj, C.shear_force[c], f.d_delta);
       C.ref_gap[c] += r.ref_shift;
       C.shear_force[c] = r.fs;
       C.normal[c] = nj;
@@ -49,7 +50,7 @@ inline constexpr std::array<std::string_view, 2> kContactLawNames = {"linear", "
       const Vec3 fs_old =
           rotate_into_plane(C.shear_force[c], plane_turn(C.normal[c], f.normal), f.normal, f.spin);
       const LinearContactForce r =
-          linear_contact_law(C.kn[c], C.ks[c], C.friction[c], C.ref_gap[c] - f.gap, fs_old, f.d_shear);
+          linear_contact_law(C.kn[c], C.ks[c], mu, C.ref_gap[c] - f.gap, fs_old, f.d_shear);
       C.shear_force[c] = r.fs;
       C.normal[c] = f.normal;
       C.normal_force[c] = r.fn;

@@ -68,9 +68,8 @@ void merge_ball_contacts(World& world, const PairList& pairs) {
       const double kn = contact_kn(M, R1, R2);
       const double ks = M.stiffness_ratio > 0.0 ? kn / M.stiffness_ratio : 0.0;
       const Vec3 d = P.position[b] - P.position[a];
-      // i, j, law, kn, ks, friction, ref_gap, shear_force, normal, joint, normal_force
-      set_row(C, c, a, b, ContactLaw::Linear, kn, ks, M.friction, 0.0, Vec3{}, (1.0 / norm(d)) * d, kNoJoint,
-              0.0);
+      // i, j, law, kn, ks, ref_gap, shear_force, normal, joint, normal_force
+      set_row(C, c, a, b, ContactLaw::Linear, kn, ks, 0.0, Vec3{}, (1.0 / norm(d)) * d, kNoJoint, 0.0);
       fresh[c] = 1;
     }
   });

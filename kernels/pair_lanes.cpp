@@ -92,11 +92,12 @@ HWY_INLINE bool frame(const World& world, const Block& k, PairFrame<R>& f, RV3& 
 }
 
 // The linear law in every lane (overlap g_r - g); writes the rows' history and returns the
-// contact force on body 2 (zero where not touching).
-HWY_INLINE RV3 contact(ContactTable& C, size_t c0, const PairFrame<R>& f, const PlaneTurn<R>& turn,
-                       const R& overlap) {
+// contact force on body 2 (zero where not touching). Every row is linear (admit), so its friction
+// (contact_friction, ecs/contacts.hpp) is the contact material M's.
+HWY_INLINE RV3 contact(ContactTable& C, const ContactMaterial& M, size_t c0, const PairFrame<R>& f,
+                       const PlaneTurn<R>& turn, const R& overlap) {
   const LinearContactForce<R> r =
-      linear_contact_law(load_rows(C.kn, c0), load_rows(C.ks, c0), load_rows(C.friction, c0), overlap,
+      linear_contact_law(load_rows(C.kn, c0), load_rows(C.ks, c0), R(M.friction), overlap,
                          rotate_into_plane(load_rows(C.shear_force, c0), turn, f.normal, f.spin), f.d_shear);
   store_rows(C.shear_force, c0, r.fs);
   store_rows(C.normal, c0, f.normal);
@@ -190,7 +191,7 @@ HWY_INLINE bool block(World& world, size_t c0) {
   // and moment; it is read before the contact law writes this step's.
   const PlaneTurn<R> turn = plane_turn(load_rows(C.normal, c0), f.normal);
   const R overlap = load_rows(C.ref_gap, c0) - f.gap;
-  RV3 F = contact(C, c0, f, turn, overlap), Mb{};
+  RV3 F = contact(C, world.materials.contact, c0, f, turn, overlap), Mb{};
   const uint32_t broke_lanes = any(k.bonded) ? bonds<Rated>(world, k, f, turn, w1, w2, F, Mb) : 0;
   write_slots(world.store, world.store.pair_begin + c0, f, F, Mb, !(overlap <= 0.0) || k.bonded);
   if (broke_lanes) list_breaks(world, k, broke_lanes);

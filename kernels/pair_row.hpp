@@ -83,7 +83,7 @@ template <bool Rated>
   }
   pair_motion(P, a, b, world.clock.dt, f);
   Vec3 F, M;
-  if (touching) F = apply_contact_law(C, c, f, world.joints);
+  if (touching) F = apply_contact_law(C, c, f, world.materials.contact, world.joints);
   if (bonded)
     add_bond<Rated>(world, bond, f, normal_shared ? row_normal_old : B.normal[bond], !normal_shared, a, b, F,
                     M);

@@ -25,7 +25,7 @@ CriticalTimestep critical_timestep(const World& world) {
   std::vector<double> kt(n, 0.0), kr(n, 0.0);
   const auto& C = world.contacts;
   for (size_t c = 0; c < C.size(); ++c) {
-    const double ks = C.friction[c] > 0.0 ? C.ks[c] : 0.0;
+    const double ks = contact_friction(C, world.materials.contact, world.joints, c) > 0.0 ? C.ks[c] : 0.0;
     const double k = std::max(C.kn[c], ks);
     for (uint32_t p : {C.i[c], C.j[c]}) {
       kt[p] += k;

@@ -142,7 +142,9 @@ inline BlocksAgainstRows blocks_against_rows(World w, int steps, const std::vect
     r.broken += scalar.bonds_broken_this_step.size();
     const auto& C = scalar.contacts;
     for (size_t c = 0; c < rows; ++c)
-      r.sliding += C.normal_force[c] > 0.0 && norm(C.shear_force[c]) >= C.friction[c] * C.normal_force[c];
+      r.sliding += C.normal_force[c] > 0.0 &&
+                   norm(C.shear_force[c]) >=
+                       contact_friction(C, scalar.materials.contact, scalar.joints, c) * C.normal_force[c];
     step(w);
   }
   return r;

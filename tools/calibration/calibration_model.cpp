@@ -43,8 +43,7 @@ void assign_micro_parameters(World& w, const MicroParameters& from, const MicroP
   for (size_t c = 0; c < C.size(); ++c) {
     C.kn[c] *= contact_n;
     C.ks[c] *= contact_s;
-    C.shear_force[c] *= contact_s;
-    C.friction[c] = to.friction;
+    C.shear_force[c] *= contact_s;  // friction: the material's (contact_friction), set below
   }
   const double wall_n = to.platen_modulus / from.platen_modulus;
   WallContactTable& WC = w.wall_contacts;

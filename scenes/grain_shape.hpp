@@ -8,6 +8,7 @@
 // Genesis packs the vessel (a convex prism given by side_walls) and then removes the balls whose
 // centre lies outside the solid (signed_distance > 0): holes and curved faces are carved.
 #pragma once
+#include <algorithm>
 #include <functional>
 #include <string>
 #include <vector>
@@ -31,7 +32,16 @@ struct GrainShape {
   std::vector<Plane> side_walls;  // lateral vessel planes enclosing the solid (convex prism)
   double vessel_area = 0.0;       // area enclosed by side_walls in a z section, m^2
   double height() const { return hi.z - lo.z; }
+  double smallest_size() const { return std::min({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z}); }
 };
+
+// Balls of radius up to radius_max fit the grain when two of their diameters fit across its
+// smallest size (genesis places them at half radius in the vessel, then grows them).
+inline bool balls_fit(const GrainShape& g, double radius_max) {
+  return 4.0 * radius_max <= g.smallest_size();
+}
+inline constexpr const char* kBallsTooLarge =
+    "balls too large for the grain: 2 Rmax diameters must fit across its smallest size";
 
 // Analytic shapes: hex_prism (side, height, optional holes), cylinder (radius, height),
 // box (box_size). Throws std::invalid_argument for another shape name or bad dimensions.

@@ -103,6 +103,12 @@ Outline outline(const std::filesystem::path& file, const MeshGrainSettings& s) {
   if (!(voxel_mm >= kMinVoxelMm))
     fail(file, "level-set voxel " + number(voxel_mm) + " mm is below " + number(kMinVoxelMm) +
                    " mm (set grain.mesh_voxel_mm, or the mesh is far smaller than a grain)");
+  const double smallest_mm = g.smallest_size() / kUnit;
+  if (!(voxel_mm * kMinVoxelsAcross <= smallest_mm))
+    fail(file, "level-set voxel " + number(voxel_mm) + " mm is more than 1/" + number(kMinVoxelsAcross) +
+                   " of the mesh's smallest size, " + number(smallest_mm) +
+                   " mm: the level set cannot place its surface (expected grain.mesh_voxel_mm <= " +
+                   number(smallest_mm / kMinVoxelsAcross) + ", or 0 for 1/100)");
   const double reach = std::max({std::fabs(g.lo.x), std::fabs(g.lo.y), std::fabs(g.lo.z), std::fabs(g.hi.x),
                                  std::fabs(g.hi.y), std::fabs(g.hi.z)}) /
                        o.voxel;

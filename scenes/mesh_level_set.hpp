@@ -13,7 +13,9 @@
 // Cross-section: volume / height (exact for prismatic grains, a mean section otherwise).
 // Bounds, checked before anything is allocated: coordinates within kMaxMeshCoordinate of the
 // origin (so volumes and areas stay far inside the double range); the level set's voxel at
-// least kMinVoxelMm; the grid within kMaxVoxelsFromOrigin voxels of the origin (its points are
+// least kMinVoxelMm and at most 1/kMinVoxelsAcross of the smallest bounding-box edge (a coarser
+// grid has no voxel inside a thin grain and carves every ball: trilinear sampling places the
+// surface to about a voxel); the grid within kMaxVoxelsFromOrigin voxels of the origin (its points are
 // single precision: there a vertex is placed to 1/1000 voxel); its narrow band at most
 // kMaxBandVoxels voxels (about 1 GB with OpenVDB's construction buffers).
 // OpenVDB stays inside mesh_level_set.cpp.
@@ -28,6 +30,7 @@ namespace gf {
 
 inline constexpr double kMaxMeshCoordinate = 1e3;        // m
 inline constexpr double kMinVoxelMm = 1e-4;              // mm (OpenVDB needs scales >= 1e-5)
+inline constexpr double kMinVoxelsAcross = 10.0;         // voxels across the smallest edge
 inline constexpr double kMaxVoxelsFromOrigin = 16384.0;  // 2^14: float spacing <= 2^-10 voxel
 inline constexpr double kMaxBandVoxels = 1e8;
 

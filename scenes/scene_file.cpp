@@ -722,8 +722,8 @@ void Reader::apply_section(const std::string& key, const toml::node& node, const
   }
 }
 
-// Checks that need several keys: requirements, shape geometry, ball size, joint placement, the
-// temperature shift.
+// Checks that need several keys: requirements, the scaled density, shape geometry, ball size,
+// joint placement, the temperature shift.
 void Reader::finish(const std::string& top) {
   const Origin top_origin{top, 1};
   auto at = [&](const std::string& key) { return where.count(key) ? where.at(key) : top_origin; };
@@ -742,6 +742,11 @@ void Reader::finish(const std::string& top) {
     if (!(std::fabs(t.wlf_c1 * (t.temperature - t.reference_temperature) / shifted) <= 300.0))
       fail(at(key), key, "expected a WLF shift |log10 a_T| <= 300 (a_T a finite number)");
   }
+  if (!std::isfinite(scene.materials.density * scene.loading.density_scaling))  // the scaled masses
+    fail(at("loading.density_scaling"), "loading.density_scaling",
+         "expected density_kg_m3 x density_scaling within the double range, got " +
+             format_number(scene.materials.density, 1.0) + " x " +
+             format_number(scene.loading.density_scaling, 1.0));
   const auto& g = scene.grain;
   Vec3 lo, hi;
   if (g.shape == "lattice") {
@@ -760,11 +765,8 @@ void Reader::finish(const std::string& top) {
     }
     lo = shape.lo;
     hi = shape.hi;
-    const double rmax = scene.packing.radius_min * scene.packing.radius_ratio;
-    const double smallest = std::min({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z});
-    if (4.0 * rmax > smallest)
-      fail(at("packing.radius_min_mm"), "packing.radius_min_mm",
-           "balls too large for the grain: 2 Rmax diameters must fit across its smallest size");
+    if (!balls_fit(shape, scene.packing.radius_min * scene.packing.radius_ratio))
+      fail(at("packing.radius_min_mm"), "packing.radius_min_mm", kBallsTooLarge);
   }
   for (size_t k = 0; k < scene.joints.size(); ++k) {  // the plane must cut the grain's box
     const JointSpec& j = scene.joints[k];

@@ -5,8 +5,10 @@
 #include "scenes/specimen_builder.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <stdexcept>
+#include <string>
 
 #include "ecs/columns.hpp"
 #include "scenes/box_specimen.hpp"
@@ -17,6 +19,12 @@
 
 namespace gf {
 namespace {
+
+std::string millimetres(double metres) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g mm", metres * 1e3);
+  return text;
+}
 
 Specimen build_lattice(World& world, const SceneDescription& scene) {
   BoxSpecimenSettings s;
@@ -89,6 +97,10 @@ SpecimenSize estimate_specimen_size(const SceneDescription& scene) {
       MeshGrainSettings m;
       m.voxel = scene.grain.mesh_voxel;
       shape = mesh_grain_outline(scene.grain.mesh_file, m);
+      if (!balls_fit(shape, p.radius_min * p.radius_ratio))  // the reader checks the other shapes
+        throw MeshFileError("mesh file '" + scene.grain.mesh_file + "': packing.radius_min_mm: " +
+                            kBallsTooLarge + " (" + millimetres(shape.smallest_size()) +
+                            ", against 4 Rmax = " + millimetres(4.0 * p.radius_min * p.radius_ratio) + ")");
     } else {
       shape = make_grain_shape(scene.grain);
     }
@@ -123,6 +135,10 @@ Specimen build_specimen(World& world, const SceneDescription& scene, const Genes
     sp.volume = shape.volume;
     const Materials materials = extended_materials(scene, shape.height());
     sp.genesis = run_genesis(world, shape, packing_of(scene, materials), materials, progress);
+    if (world.particles.size() == 0)
+      throw std::invalid_argument("grain: no ball of the packing lies inside the grain (" + shape.kind +
+                                  "): expected a grain larger than its balls and, for a mesh, a level-set "
+                                  "voxel that resolves it");
   }
   world.integration.local_damping = scene.loading.local_damping;
   if (!scene.joints.empty()) sp.joints = install_joint_planes(world, scene.joints);

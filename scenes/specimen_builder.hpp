@@ -37,11 +37,12 @@ struct SpecimenSize {
 };
 
 // Counts in double (no overflow for absurd scenes). A mesh grain's file is read and checked, but
-// its level set is not built. Throws MeshFileError for a bad mesh.
+// its level set is not built. Throws MeshFileError for a bad mesh or one too small for its balls.
 SpecimenSize estimate_specimen_size(const SceneDescription& scene);
 
 // Replaces `world` by the scene's specimen between the platens "bottom" and "top".
-// Throws std::invalid_argument for a scene it cannot build (e.g. a plane crossing no bond).
+// Throws std::invalid_argument for a scene it cannot build (e.g. a plane crossing no bond, a
+// grain that no ball lies inside).
 Specimen build_specimen(World& world, const SceneDescription& scene, const GenesisProgressFn& progress = {});
 
 }  // namespace gf

@@ -13,6 +13,7 @@
 #include <fstream>
 #include <iterator>
 #include <string>
+#include <vector>
 
 #include "scenes/exact_predicates.hpp"
 #include "scenes/mesh_level_set.hpp"
@@ -114,6 +115,22 @@ TEST_CASE("input: range checks hold after the unit conversion", "[unit][input]")
   CHECK(grainfrac("check " +
                   write("huge_modulus.toml", kSmall + "[material]\ncontact_modulus_mpa = 1e305\n").string())
             .code == 2);
+  // Before: each key in range, their product inf: the run blamed the platen speed (dt 6e145 s).
+  CHECK_THAT(
+      scene_error(kSmall + "[material]\ndensity_kg_m3 = 1e307\n[loading]\ndensity_scaling = 100\n"),
+      Catch::Contains("bad.toml:14: loading.density_scaling: expected density_kg_m3 x density_scaling"));
+}
+
+TEST_CASE("input: a loading that cannot reach its stop rules within the step cap is refused",
+          "[unit][input][cli]") {
+  // Before: 1e-300 m/s (or a 1e300 MPa modulus, whose timestep is ~1e-150 of the paper's) ran
+  // towards the 50 M step cap for hours. Refused after the genesis, when dt is known.
+  const Cli r = grainfrac("run -o " + scratch("slow_run").string() + " " +
+                          write("slow.toml", kSmall + "[loading]\nplaten_speed_m_s = 1e-300\n").string());
+  CAPTURE(r.output);
+  CHECK(r.code == 2);
+  CHECK_THAT(r.output, Catch::Contains("loading.platen_speed_m_s: 1e-300 m/s closes the platens") &&
+                           Catch::Contains("the run could not reach its stop rules"));
 }
 
 TEST_CASE("input: integers beyond their type are refused, not wrapped", "[unit][input]") {
@@ -243,6 +260,41 @@ TEST_CASE("input: meshes are validated and the level set bounded before it is bu
   CHECK(r.code == 2);
 }
 
+TEST_CASE("input: a mesh grain too small for its voxel or its balls is refused by check and run",
+          "[unit][input][mesh][cli]") {
+  // Before: a 3 mm cube with mesh_voxel_mm = 10 (the level set has no voxel inside) or with
+  // radius_min_mm = 5 passed `check` ("about 0 balls"); `run` carved every ball and exited 1
+  // with "specimen.bonds_per_ball is not a finite number".
+  const fs::path cube = write("cube3.obj", box_obj(0, 0, 0, 3, 3, 3));
+  gf::MeshGrainSettings coarse;
+  coarse.voxel = 10e-3;
+  CHECK_THROWS_WITH(
+      gf::make_mesh_grain_shape(cube, coarse),
+      Catch::Contains("level-set voxel 10 mm is more than 1/10 of the mesh's smallest size, 3 mm"));
+  coarse.voxel = 0.3e-3;  // exactly 1/10: still resolved
+  CHECK(gf::mesh_grain_outline(cube, coarse).volume == Approx(27e-9).epsilon(1e-12));
+  auto mesh_scene = [&](const std::string& name, const std::string& grain_keys, double radius_mm) {
+    return write(name, "name = \"m\"\n[grain]\nshape = \"mesh\"\nmesh_file = \"" + cube.string() + "\"\n" +
+                           grain_keys + "[packing]\nradius_min_mm = " + std::to_string(radius_mm) +
+                           "\nradius_ratio = 1.5\nporosity = 0.3\n");
+  };
+  const fs::path big_voxel = mesh_scene("mesh_big_voxel.toml", "mesh_voxel_mm = 10\n", 0.2);
+  const fs::path big_balls = mesh_scene("mesh_big_balls.toml", "", 0.6);  // 4 Rmax = 3.6 mm > 3 mm
+  CHECK_THROWS_WITH(gf::estimate_specimen_size(gf::load_scene_file(big_balls)),
+                    Catch::Contains("packing.radius_min_mm: balls too large for the grain") &&
+                        Catch::Contains("(3 mm, against 4 Rmax = 3.6 mm)"));
+  CHECK(gf::estimate_specimen_size(gf::load_scene_file(mesh_scene("mesh_fits.toml", "", 0.5))).balls > 0);
+  for (const fs::path& scene : {big_voxel, big_balls}) {
+    for (const std::string command :
+         std::vector<std::string>{"check ", "run -o " + scratch("mesh_run").string() + " "}) {
+      const Cli r = grainfrac(command + scene.string());
+      CAPTURE(command, scene, r.output);
+      CHECK(r.code == 2);
+      CHECK_THAT(r.output, Catch::Contains("grain.mesh_file") || Catch::Contains("mesh file"));
+    }
+  }
+}
+
 TEST_CASE("input: exact orientation signs where doubles round", "[unit][input][mesh]") {
   // d is 2^-60 above the plane z = 0 of a, b, c: the filter cannot see it, the exact path does.
   const gf::Vec3 a{0, 0, 0}, b{1, 0, 0}, c{0, 1, 0};
@@ -281,6 +333,62 @@ TEST_CASE("input: a curve path's file is never echoed", "[unit][input][measured]
                     Catch::Contains("secret.txt:3") && !Catch::Contains("SECRET"));
 }
 
+namespace {
+
+// A data set of summary-only tests of cylinders 10 mm across: one [[test]] per height (mm),
+// with the given platen speed and summary values.
+fs::path summary_dataset(const std::string& name, const std::vector<std::string>& heights_mm,
+                         const std::string& speed = "5.7e-3", const std::string& modulus = "585",
+                         const std::string& peak = "15") {
+  const fs::path dir = scratch(name);
+  fs::create_directories(dir);
+  std::ofstream out(dir / "dataset.toml");
+  out << "[dataset]\nname = \"x\"\n";
+  for (size_t k = 0; k < heights_mm.size(); ++k)
+    out << "[[test]]\nid = \"t" << k + 1 << "\"\nkind = \"ucs\"\nplaten_speed_m_s = " << speed
+        << "\ntemperature_c = 20\n[test.specimen]\nshape = \"cylinder\"\nheight_mm = " << heights_mm[k]
+        << "\ndiameter_mm = " << (heights_mm[k] == "1e5" ? "1e5" : "10")
+        << "\n[test.summary]\nmodulus_mpa = " << modulus << "\npeak_mpa = " << peak << "\n";
+  return dir;
+}
+
+}  // namespace
+
+TEST_CASE("input: a data set's values stay finite in SI units", "[unit][input][measured]") {
+  // Before: a summary modulus of 1e305 MPa became inf Pa and `diagnose` died of SIGSEGV (139);
+  // a platen speed of 1e308 m/s gave an infinite strain rate, written as null, with exit 0.
+  CHECK_THROWS_WITH(gf::read_measured_dataset(summary_dataset("ds_modulus", {"20", "20"}, "5.7e-3", "1e305")),
+                    Catch::Contains("dataset.toml:13: [test.summary] of 't1': key 'modulus_mpa'") &&
+                        Catch::Contains("finite in Pa"));
+  CHECK_THROWS_WITH(gf::read_measured_dataset(summary_dataset("ds_peak", {"20"}, "5.7e-3", "585", "1e305")),
+                    Catch::Contains("key 'peak_mpa'") && Catch::Contains("finite in Pa"));
+  CHECK_THROWS_WITH(gf::read_measured_dataset(summary_dataset("ds_speed", {"20"}, "1e308")),
+                    Catch::Contains("key 'platen_speed_m_s'") && Catch::Contains("strain rate"));
+  CHECK_NOTHROW(gf::read_measured_dataset(summary_dataset("ds_fine", {"20"})));
+  const fs::path csv = write("stress_1e305.csv", "axial_strain,axial_stress_mpa\n0,0\n0.01,1e305\n");
+  CHECK_THROWS_WITH(gf::read_measured_curve(csv), Catch::Contains("stress_1e305.csv:3") &&
+                                                      Catch::Contains("'axial_stress_mpa'") &&
+                                                      Catch::Contains("finite in Pa"));
+}
+
+TEST_CASE("input: diagnose refuses a test's specimen that cannot be simulated, before any run",
+          "[unit][input][measured][cli]") {
+  // Before: a 100 m x 100 m specimen beside two 20 mm ones (the ball size is set by the median
+  // specimen) died of bad_alloc with exit 1; a 1e-300 mm one made Rmin 0 and died with
+  // "vector::_M_default_append", exit 1.
+  const std::string flags = " --balls 50 --seeds 1 -o " + scratch("diagnose_out").string();
+  const Cli huge = grainfrac("diagnose " + summary_dataset("ds_huge", {"20", "20", "1e5"}).string() + flags);
+  CAPTURE(huge.output);
+  CHECK(huge.code == 2);
+  CHECK_THAT(huge.output, Catch::Contains("[[test]] 't3': its specimen cannot be simulated") &&
+                              Catch::Contains("balls") && Catch::Contains("of memory"));
+  const Cli tiny =
+      grainfrac("diagnose " + summary_dataset("ds_tiny", {"20", "20", "1e-300"}).string() + flags);
+  CAPTURE(tiny.output);
+  CHECK(tiny.code == 2);
+  CHECK_THAT(tiny.output, Catch::Contains("its specimen cannot be simulated"));
+}
+
 TEST_CASE("input: a UTF-8 byte-order mark before a CSV header is accepted", "[unit][input][measured]") {
   const fs::path csv = write("bom.csv",
                              "\xEF\xBB\xBF"
@@ -302,6 +410,14 @@ TEST_CASE("input: a summary in Pa under a key in MPa is warned about", "[unit][i
           .warnings.empty());
   const fs::path json = write("pa_targets.json", "{\"modulus_mpa\": 5.85e8, \"peak_mpa\": 15}");
   CHECK(gf::read_calibration_targets(json).warnings.size() == 1);
+  // A data set's summaries, for calibrate and diagnose alike (diagnose did not warn before).
+  const gf::MeasuredDataset in_pa =
+      gf::read_measured_dataset(summary_dataset("ds_pa", {"20"}, "5.7e-3", "5.85e8", "1.51e7"));
+  const std::vector<std::string> w = gf::summary_unit_warnings(in_pa, in_pa.tests.at(0));
+  REQUIRE(w.size() == 2);
+  CHECK_THAT(w[0], Catch::Contains("[test.summary] of 't1'") && Catch::Contains("is it in Pa?"));
+  const gf::MeasuredDataset mpa = gf::read_measured_dataset(summary_dataset("ds_mpa", {"20"}));
+  CHECK(gf::summary_unit_warnings(mpa, mpa.tests.at(0)).empty());
 }
 
 TEST_CASE("input: bad inputs exit 2, not 1", "[unit][input][cli]") {

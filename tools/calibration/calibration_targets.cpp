@@ -24,17 +24,9 @@ std::string where(const std::filesystem::path& file, int line) {
   throw DataError(where(file, line) + ": " + what);
 }
 
-// Above these a modulus or a strength is no propellant's (steel is 2e5 MPa): most likely a
-// value in Pa under a key in MPa.
-constexpr double kPlausibleModulusMpa = 1e5, kPlausiblePeakMpa = 1e4;
-
 void check_plausible(CalibrationTargets& out, const std::string& at, const std::string& key, double mpa) {
-  const double limit = key == "modulus_mpa" ? kPlausibleModulusMpa : kPlausiblePeakMpa;
-  if (!(mpa > limit)) return;
-  std::ostringstream s;
-  s << at << ": " << key << " = " << mpa << " MPa is above " << limit << " MPa, far beyond a propellant: "
-    << "is it in Pa? (the key is in MPa: " << mpa << " Pa would be " << mpa * 1e-6 << ")";
-  out.warnings.push_back(s.str());
+  std::string w = pa_for_mpa_warning(at, key, mpa);
+  if (!w.empty()) out.warnings.push_back(std::move(w));
 }
 
 // A target value in SI units: finite in the file and after the conversion (1e305 MPa is not).
@@ -67,9 +59,7 @@ std::string read_text(const std::filesystem::path& file, const std::string& what
 MacroProperties test_targets(const MeasuredDataset& d, const MeasuredTest& t, bool& has_poisson,
                              CalibrationTargets& out) {
   if (t.summary) {
-    const std::string at = where(d.toml_file, t.line) + ": [test.summary] of '" + t.id + "'";
-    check_plausible(out, at, "modulus_mpa", t.summary->modulus_mpa);
-    check_plausible(out, at, "peak_mpa", t.summary->peak_mpa);
+    for (std::string& w : summary_unit_warnings(d, t)) out.warnings.push_back(std::move(w));
     has_poisson = t.summary->poisson.has_value();
     return {target_value(d.toml_file, t.line, "modulus_mpa", t.summary->modulus_mpa),
             t.summary->poisson.value_or(0.0),

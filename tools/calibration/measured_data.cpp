@@ -9,6 +9,7 @@
 #include <optional>
 #include <set>
 #include <sstream>
+#include <utility>
 
 #include "scenes/input_file.hpp"
 
@@ -90,6 +91,8 @@ class StrictTable {
 };
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// The largest value in MPa that stays finite in Pa (1e305 MPa would become inf Pa).
+constexpr double kMaxMpa = std::numeric_limits<double>::max() / 1e6;
 
 MeasuredSpecimen read_specimen(const StrictTable& t) {
   t.allow_only({"shape", "height_mm", "side_mm", "diameter_mm", "holes", "hole_diameter_mm"});
@@ -117,9 +120,10 @@ MeasuredSpecimen read_specimen(const StrictTable& t) {
 MeasuredSummary read_summary(const StrictTable& t) {
   t.allow_only({"modulus_mpa", "poisson", "peak_mpa", "strain_at_peak"});
   MeasuredSummary s;
-  s.modulus_mpa = *t.number("modulus_mpa", true, "a positive modulus in MPa", 0.0, kInf, true);
+  s.modulus_mpa =
+      *t.number("modulus_mpa", true, "a positive modulus in MPa, finite in Pa", 0.0, kMaxMpa, true);
   s.poisson = t.number("poisson", false, "a Poisson's ratio in (-1, 0.5)", -1.0, 0.5, true, true);
-  s.peak_mpa = *t.number("peak_mpa", true, "a positive strength in MPa", 0.0, kInf, true);
+  s.peak_mpa = *t.number("peak_mpa", true, "a positive strength in MPa, finite in Pa", 0.0, kMaxMpa, true);
   s.strain_at_peak = t.number("strain_at_peak", false, "a positive strain", 0.0, kInf, true);
   return s;
 }
@@ -196,8 +200,12 @@ MeasuredCurve parse_measured_curve(std::string_view text, const std::filesystem:
       double v = 0.0;
       const auto* end = cells[k].data() + cells[k].size();
       const auto r = std::from_chars(cells[k].data(), end, v);
-      if (cells[k].empty() || r.ec != std::errc() || r.ptr != end || !std::isfinite(v))
-        fail(csv, number, "column '" + known[column_of[k]] + "': expected a finite decimal number");
+      const bool mpa = column_of[k] == 1;  // axial_stress_mpa: finite in Pa too
+      if (cells[k].empty() || r.ec != std::errc() || r.ptr != end || !std::isfinite(v) ||
+          (mpa && !(std::fabs(v) <= kMaxMpa)))
+        fail(csv, number,
+             "column '" + known[column_of[k]] + "': expected a finite decimal number" +
+                 (mpa ? " (finite in Pa)" : ""));
       std::vector<double>* col[] = {&c.axial_strain, &c.axial_stress_mpa, &c.lateral_strain, &c.cracks};
       col[column_of[k]]->push_back(v);
     }
@@ -208,6 +216,29 @@ MeasuredCurve parse_measured_curve(std::string_view text, const std::filesystem:
   if (column_of.empty()) fail(csv, 0, "no header line (expected e.g. 'axial_strain,axial_stress_mpa')");
   if (c.axial_strain.size() < 2) fail(csv, 0, "a curve needs at least 2 data rows");
   return c;
+}
+
+std::string pa_for_mpa_warning(const std::string& at, const std::string& key, double mpa) {
+  constexpr double kPlausibleModulusMpa = 1e5, kPlausiblePeakMpa = 1e4;
+  const double limit = key == "modulus_mpa" ? kPlausibleModulusMpa : kPlausiblePeakMpa;
+  if (!(mpa > limit)) return {};
+  std::ostringstream s;
+  s << at << ": " << key << " = " << mpa << " MPa is above " << limit << " MPa, far beyond a propellant: "
+    << "is it in Pa? (the key is in MPa: " << mpa << " Pa would be " << mpa * 1e-6 << ")";
+  return s.str();
+}
+
+std::vector<std::string> summary_unit_warnings(const MeasuredDataset& d, const MeasuredTest& t) {
+  std::vector<std::string> out;
+  if (!t.summary) return out;
+  const std::string at =
+      d.toml_file.string() + ":" + std::to_string(t.line) + ": [test.summary] of '" + t.id + "'";
+  for (const auto& [key, mpa] : {std::pair<const char*, double>{"modulus_mpa", t.summary->modulus_mpa},
+                                 {"peak_mpa", t.summary->peak_mpa}}) {
+    std::string w = pa_for_mpa_warning(at, key, mpa);
+    if (!w.empty()) out.push_back(std::move(w));
+  }
+  return out;
 }
 
 LabCurve lab_curve_of(const MeasuredCurve& m) {
@@ -277,6 +308,16 @@ MeasuredDataset parse_measured_dataset(std::string_view text, const std::filesys
     const toml::table* spec = named.table("specimen", true);
     t.specimen =
         read_specimen(StrictTable(*spec, d.toml_file, "[test.specimen] of '" + t.id + "'", line_of(*spec)));
+    const double strain_rate = 2.0 * t.platen_speed_m_s / (t.specimen.height_mm * 1e-3);
+    if (!std::isnormal(strain_rate)) {
+      std::ostringstream got;
+      got << "2 x " << t.platen_speed_m_s << " m/s over " << t.specimen.height_mm << " mm";
+      fail(d.toml_file, t.line,
+           named.where() +
+               ": key 'platen_speed_m_s': expected a speed whose strain rate 2 v / height is a finite "
+               "number > 0 (a normal double), got " +
+               got.str());
+    }
     if (const toml::table* sum = named.table("summary", false))
       t.summary =
           read_summary(StrictTable(*sum, d.toml_file, "[test.summary] of '" + t.id + "'", line_of(*sum)));

@@ -65,6 +65,14 @@ struct MeasuredDataset {
 // Reads a data set from its folder or from its dataset.toml; loads every curve.
 MeasuredDataset read_measured_dataset(const std::filesystem::path& folder_or_toml);
 
+// A warning when a value under a key in MPa looks like one in Pa: a modulus above 1e5 MPa or a
+// strength above 1e4 MPa is no propellant's (steel is 2e5 MPa); empty otherwise. `at` names
+// where the value was read.
+std::string pa_for_mpa_warning(const std::string& at, const std::string& key, double mpa);
+
+// The warnings of pa_for_mpa_warning for a test's [test.summary] (none without one).
+std::vector<std::string> summary_unit_warnings(const MeasuredDataset& d, const MeasuredTest& t);
+
 // Reads one curve file (CSV contract of the spec).
 MeasuredCurve read_measured_curve(const std::filesystem::path& csv);
 

@@ -1,80 +1,19 @@
-// memory_check.cpp: refuses a scene whose specimen cannot fit this machine's memory, before
-// anything is built (a run that fails with bad_alloc after minutes of genesis, or a check that
-// says "ok" to it, is the failure this prevents). The estimate is the scene layer's
-// (scenes/specimen_builder.hpp); the memory is MemTotal of /proc/meminfo, or the process's
-// cgroup limit if lower. Above MemAvailable (memory other processes use now) it only warns.
-#include <cstdio>
-#include <fstream>
+// memory_check.cpp: a command refuses a scene whose specimen cannot fit this machine's memory
+// (scenes/specimen_memory.hpp), with the estimate in the message, before anything is built.
 #include <iostream>
-#include <string>
 
-#include "scenes/specimen_builder.hpp"
+#include "scenes/specimen_memory.hpp"
 #include "tools/commands/commands.hpp"
 
 namespace gf::cli {
-namespace {
-
-struct MachineMemory {
-  double total = 0.0, available = 0.0;  // bytes; 0: unknown
-};
-
-double meminfo_bytes(const std::string& key) {
-  std::ifstream in("/proc/meminfo");
-  std::string name, unit;
-  double kib = 0.0;
-  while (in >> name >> kib) {
-    std::getline(in, unit);
-    if (name == key + ":") return kib * 1024.0;
-  }
-  return 0.0;
-}
-
-double cgroup_limit_bytes() {  // cgroup v2, then v1; 0 when unlimited or absent
-  for (const char* file : {"/sys/fs/cgroup/memory.max", "/sys/fs/cgroup/memory/memory.limit_in_bytes"}) {
-    std::ifstream in(file);
-    double limit = 0.0;
-    if (in >> limit && limit > 0.0 && limit < 1e18) return limit;  // v1 "unlimited" is ~9.2e18
-  }
-  return 0.0;
-}
-
-MachineMemory machine_memory() {
-  MachineMemory m{meminfo_bytes("MemTotal"), meminfo_bytes("MemAvailable")};
-  const double limit = cgroup_limit_bytes();
-  if (limit > 0.0 && (m.total == 0.0 || limit < m.total)) m.total = limit;
-  if (m.available > m.total) m.available = m.total;
-  return m;
-}
-
-std::string gigabytes(double bytes) {
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "%.3g GB", bytes * 1e-9);
-  return buf;
-}
-
-}  // namespace
 
 bool scene_fits_memory(const SceneDescription& scene, const std::string& command) {
-  const SpecimenSize z = estimate_specimen_size(scene);
-  const MachineMemory m = machine_memory();
-  const char* key = scene.grain.shape == "lattice" ? "grain.lattice_nx" : "packing.radius_min_mm";
-  char balls[48];
-  std::snprintf(balls, sizeof balls, "%.4g", z.balls);
-  const std::string need = std::string("the specimen would have about ") + balls + " balls and need about " +
-                           gigabytes(z.bytes) + " (" + std::to_string(static_cast<long>(z.bytes_per_ball)) +
-                           " B per ball)";
-  const bool too_big = m.total > 0.0 && z.bytes > m.total;
-  if (too_big || !z.addressable) {
-    std::cerr << command << ": " << scene.source_file << ": " << key << ": " << need << ", more than "
-              << (too_big ? "this machine's " + gigabytes(m.total) + " of memory"
-                          : std::string("the tables' 32-bit row indices address"))
-              << " (expected a specimen that fits: fewer or larger balls, or a smaller grain)\n";
-    return false;
-  }
-  if (m.available > 0.0 && z.bytes > m.available)
-    std::cerr << command << ": warning: " << scene.source_file << ": " << need << ", more than the "
-              << gigabytes(m.available) << " available now\n";
-  return true;
+  const SpecimenMemory m = judge_specimen_memory(scene);
+  if (!m.warning.empty())
+    std::cerr << command << ": warning: " << scene.source_file << ": " << m.warning << '\n';
+  if (m.refusal.empty()) return true;
+  std::cerr << command << ": " << scene.source_file << ": " << m.refusal << '\n';
+  return false;
 }
 
 }  // namespace gf::cli

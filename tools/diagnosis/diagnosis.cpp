@@ -10,6 +10,7 @@
 
 #include "scenes/scene_file.hpp"
 #include "scenes/specimen_builder.hpp"
+#include "scenes/specimen_memory.hpp"
 #include "tools/calibration/measured_data.hpp"
 #include "tools/diagnosis/feature_comparison.hpp"
 #include "tools/diagnosis/similarity.hpp"
@@ -45,6 +46,22 @@ __attribute__((format(printf, 1, 2))) void say(const char* format, ...) {
 
 // ---- scenes of the runs ----
 
+// A test's specimen scene passes the scene checks and fits this machine's memory (a data set may
+// name a specimen far larger, or far smaller, than the median one that sets the ball size);
+// refused with the test named before anything runs.
+void check_specimen_scene(const MeasuredDataset& data, const MeasuredTest& t, const SceneDescription& scene) {
+  std::string why;
+  try {
+    check_scene(scene);
+    why = judge_specimen_memory(scene).refusal;
+  } catch (const SceneError& e) {
+    why = e.what();
+  }
+  if (!why.empty())
+    throw DataError(data.toml_file.string() + ":" + std::to_string(t.line) + ": [[test]] '" + t.id +
+                    "': its specimen cannot be simulated: " + why);
+}
+
 struct Specimens {
   std::vector<std::string> geometries;                 // distinct, in order of first test
   std::vector<std::vector<SceneDescription>> packing;  // [geometry][seed]
@@ -74,6 +91,8 @@ DiagnosisResult diagnose(const DiagnosisOptions& o) {
   if (!base.joints.empty())
     throw SceneError(base.source_file +
                      ": diagnose the intact material: the base scene has [[joint]] defects");
+  for (const MeasuredTest& t : data.tests)
+    for (std::string& w : summary_unit_warnings(data, t)) R.warnings.push_back(std::move(w));
   R.dataset = data.name;
   R.dataset_folder = data.folder.string();
   R.base_scene = base.source_file;
@@ -116,6 +135,7 @@ DiagnosisResult diagnose(const DiagnosisOptions& o) {
     for (int k = 0; k < o.seeds; ++k)
       seeds.push_back(
           packing_scene(base, grains[first], R.radius_min, base.packing.seed + static_cast<uint64_t>(k)));
+    check_specimen_scene(data, data.tests[first], seeds.front());
     sp.packing.push_back(seeds);
   }
   if (o.seeds == 1)

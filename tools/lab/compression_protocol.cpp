@@ -126,6 +126,24 @@ void check_platen_speed(const World& w, const LoadingSpec& loading) {
   throw std::invalid_argument(text);
 }
 
+// Refuses a loading that cannot reach its strain limit within a run's step cap by far: the
+// platens would close less than 1/1000 of max_strain in CompressionRun's 50 M steps (a speed of
+// 1e-300 m/s, a modulus of 1e300 MPa and its tiny timestep: hours of steps that measure
+// nothing). The paper's grain reaches max_strain in about 1/1000 of the cap.
+void check_reachable_strain(const World& w, const LoadingSpec& loading, double initial_height) {
+  const double steps = static_cast<double>(CompressionRun{}.max_steps);
+  const double reachable = 2.0 * loading.platen_speed * w.clock.dt * steps / initial_height;
+  if (reachable >= 1e-3 * loading.max_strain) return;
+  char text[400];
+  std::snprintf(
+      text, sizeof text,
+      "loading.platen_speed_m_s: %g m/s closes the platens by a strain of %g in the step cap of %.0f "
+      "steps (dt %g s, height %g m), less than 1/1000 of loading.max_strain = %g: the run could "
+      "not reach its stop rules (expected a faster platen, or a softer material)",
+      loading.platen_speed, reachable, steps, w.clock.dt, initial_height, loading.max_strain);
+  throw std::invalid_argument(text);
+}
+
 }  // namespace
 
 CompressionState start_compression(World& world, const LoadingSpec& loading, const CompressionRun& run) {
@@ -157,6 +175,7 @@ CompressionState start_compression(World& world, const LoadingSpec& loading, con
   }
   if (loading.density_scaling != 1.0 || new_factor) world.clock.dt = estimate_timestep(world);
   check_platen_speed(world, loading);
+  check_reachable_strain(world, loading, out.initial_height);
   W.velocity[s.top] = -loading.platen_speed * W.normal[s.bottom];
   W.velocity[s.bottom] = loading.platen_speed * W.normal[s.bottom];
   init_band(s.band, world, dot(W.point[s.bottom], axis), dot(W.point[s.top], axis));

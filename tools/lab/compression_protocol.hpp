@@ -14,7 +14,8 @@
 // A platen stress or strain that is not finite (tested at every step), or (at each history row)
 // a contact overlapping by more than half the smaller radius, stops the test with SimulationError
 // (kernels/stability_monitor.hpp); a platen speed that would move a platen farther in one step
-// than the monitor lets a ball travel is refused before the first step (std::invalid_argument).
+// than the monitor lets a ball travel, or so slow (for its timestep) that the default step cap
+// closes less than 1/1000 of max_strain, is refused before the first step (std::invalid_argument).
 // (LoadingSpec::local_damping is the world's integration setting: build_specimen applies it.)
 // Lateral strain (bpm-physics.md 4.3 (a), pitfall 13): the mean of (r - r0)/r0 over every ball of
 // the middle third of the height whose initial distance r0 from the axis is in the outer quarter

@@ -271,7 +271,7 @@ TEST_CASE("input: a mesh grain too small for its voxel or its balls is refused b
   CHECK_THROWS_WITH(
       gf::make_mesh_grain_shape(cube, coarse),
       Catch::Contains("level-set voxel 10 mm is more than 1/10 of the mesh's smallest size, 3 mm"));
-  coarse.voxel = 0.3e-3;  // exactly 1/10: still resolved
+  coarse.voxel = 0.3e-3;  // exactly 1/10: still resolved; the volume exact up to mm^3 -> m^3 rounding
   CHECK(gf::mesh_grain_outline(cube, coarse).volume == Approx(27e-9).epsilon(1e-12));
   auto mesh_scene = [&](const std::string& name, const std::string& grain_keys, double radius_mm) {
     return write(name, "name = \"m\"\n[grain]\nshape = \"mesh\"\nmesh_file = \"" + cube.string() + "\"\n" +
@@ -285,7 +285,7 @@ TEST_CASE("input: a mesh grain too small for its voxel or its balls is refused b
                         Catch::Contains("(3 mm, against 4 Rmax = 3.6 mm)"));
   CHECK(gf::estimate_specimen_size(gf::load_scene_file(mesh_scene("mesh_fits.toml", "", 0.5))).balls > 0);
   for (const fs::path& scene : {big_voxel, big_balls}) {
-    for (const std::string command :
+    for (const std::string& command :
          std::vector<std::string>{"check ", "run -o " + scratch("mesh_run").string() + " "}) {
       const Cli r = grainfrac(command + scene.string());
       CAPTURE(command, scene, r.output);

@@ -5,10 +5,10 @@
 // name the hidden cause ("none" for the control) with a held-out gain of at least kMinimumGain. Every case
 // prints one line: hidden cause and effect, named cause, gain, wall times.
 //
-// Status (2026-12-17): the control, the rate and the temperature cases pass in CI; the other
-// three cause cases do not pass yet (README "Diagnosis of measured data", status: the seating
-// case passes at its CI draw and fails at GRAINFRAC_DIAGNOSIS_SEED=2), so they are hidden ([.],
-// tag [open]) and CI does not run them. Run them with ./build/grainfrac_tests "[open]".
+// Status (2026-12-17): the control, the rate, the temperature and the seating cases pass in CI
+// (seating at GRAINFRAC_DIAGNOSIS_SEED=0 to 3); the other two cause cases do not pass yet
+// (README "Diagnosis of measured data", status), so they are hidden ([.], tag [open]) and CI
+// does not run them. Run them with ./build/grainfrac_tests "[open]".
 //
 // How to run:
 //   ./build/grainfrac_tests "[hidden-effect]"      the CI versions (in ctest, tags [diagnosis]
@@ -158,7 +158,7 @@ TEST_CASE("diagnose names strength_heterogeneity hidden as lognormal bond streng
 }
 
 TEST_CASE("diagnose names seating_nonlinearity hidden as an exponential toe",
-          "[.][diagnosis][hidden-effect][open]") {
+          "[diagnosis][hidden-effect]") {
   require_diagnosis_finds(HiddenCause::seating_nonlinearity, true);
 }
 

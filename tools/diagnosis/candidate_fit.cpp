@@ -17,14 +17,23 @@ constexpr double kMPa = 1e6;
 std::vector<double> cause_part(const std::vector<double>& theta) { return {theta.begin() + 2, theta.end()}; }
 
 // Residuals of one test whose squares sum to its squared error (MPa); fixed count per test.
+// The rows compared are fixed by the measured curve, not by the prediction: every measured row
+// up to the measured peak, and the post-peak rows up to the end of the shorter curve (a run
+// stops on its own post-peak drop, a lab curve wherever the lab stopped; header). A prediction
+// that ends before the measured peak has failed there: it carries its last stress at the rows
+// it did not reach. Without this the compared range moved with the parameters and the fit could
+// shrink it: strengths x 0.06 and moduli x 0.35 made a specimen that fails at 0.7 % strain and
+// 0.7 MPa, compared with the toe of a curve that peaks at 13 MPa and 4 % (README, status).
 void append_residuals(const LabCurve& p, const TestInput& t, std::vector<double>& out) {
   if (t.curve) {
     const LabCurve& c = *t.curve;
+    const double measured_peak_strain = t.strain_at_peak.value_or(0.0);
     const size_t first = out.size();
     size_t n = 0;
     for (size_t k = 0; k < c.strain.size(); ++k) {
-      const double m = value_at(p.strain, p.stress, c.strain[k]);
-      const bool inside = !std::isnan(m) && c.strain[k] <= p.strain.back();
+      const bool unreached = c.strain[k] > p.strain.back() && c.strain[k] <= measured_peak_strain;
+      const double m = unreached ? p.stress.back() : value_at(p.strain, p.stress, c.strain[k]);
+      const bool inside = !std::isnan(m) && (unreached || c.strain[k] <= p.strain.back());
       out.push_back(inside ? (m - c.stress[k]) / kMPa : 0.0);
       n += inside;
     }

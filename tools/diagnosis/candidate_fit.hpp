@@ -6,7 +6,9 @@
 // predicted as s_t sigma_g(a_t eps / s_t; p) with sigma_g the library curve of g (seed mean,
 // or one seed) at the shape parameter p, and (a_t, s_t) = (a, s) x the cause's factors at the
 // test's conditions.
-// Error of a test: the stress RMSE at the measured strains up to the end of the shorter curve;
+// Error of a test: the stress RMSE at the measured strains, every measured row up to the
+// measured peak (a prediction that fails before it carries its last stress there) and the
+// post-peak rows up to the end of the shorter curve;
 // for a summary-only test, the RMS of the peak error and of the modulus error x half the
 // strain at peak (or half peak / E without it). The fit minimises the sum over its tests of
 // the squared errors (each test weighs the same, however many rows it has) by

@@ -17,6 +17,9 @@
 //   ./build/grainfrac_tests "[diagnosis-full]"     the full versions (hidden): 9 curves, data at
 //                                                  1500 balls, the diagnosis at its default
 //                                                  resolution and seeds (tens of minutes)
+//   ./build/grainfrac_tests "[diagnosis-speed]"    the speed figure (hidden): 9 curves
+//                                                  of the full recipe, data and diagnosis at
+//                                                  600 balls, 2 seeds, gain at least 0.5
 //   GRAINFRAC_DIAGNOSIS_SEED=K ./build/grainfrac_tests "[hidden-effect]"   other effect sizes
 //   GRAINFRAC_DIAGNOSIS_KEEP=DIR ...   data sets, logs and diagnosis outputs kept in DIR (the
 //                                      scratch folder is removed when the tests end)
@@ -67,8 +70,22 @@ namespace fs = std::filesystem;
 using gf::test::HiddenCause;
 
 constexpr double kMinimumGain = 0.3;  // argued in the header
-constexpr size_t kSmallBalls = 300;   // CI: the median specimen's balls, data and diagnosis
-constexpr size_t kFullBalls = 1500;   // the data of the full versions (the diagnosis's default)
+
+// The size of a case: the recipe (5 curves and the larger effects, or 9 curves and the full
+// range), the balls of the data's median specimen and the diagnosis's resolution (0: its
+// defaults, 1500 balls and 2 seeds).
+struct CaseSize {
+  const char* suffix;  // of the scratch folder
+  bool small_recipe;
+  size_t data_balls, diagnosis_balls;
+  int seeds;
+  double min_gain;
+};
+constexpr CaseSize kSmall = {"", true, 300, 300, 2, kMinimumGain};      // CI
+constexpr CaseSize kFull = {"_full", false, 1500, 0, 0, kMinimumGain};  // [diagnosis-full]
+// The speed figure: 9 curves across all causes, a held-out gain of at least 0.5 on a
+// real cause (header).
+constexpr CaseSize kNineCurves = {"_nine", false, 600, 600, 2, 0.5};
 
 // The draw seed of a case: fixed for CI, shifted by GRAINFRAC_DIAGNOSIS_SEED to try others.
 uint64_t draw_seed(HiddenCause cause) {
@@ -84,13 +101,13 @@ double json_number(const nlohmann::json& j, const char* key) {
   return j.contains(key) && j[key].is_number() ? j[key].get<double>() : -1.0;
 }
 
-void require_diagnosis_finds(HiddenCause hidden, bool small) {
+void require_diagnosis_finds(HiddenCause hidden, const CaseSize& size) {
   const std::string expected = gf::test::cause_name(hidden);
   const char* keep = std::getenv("GRAINFRAC_DIAGNOSIS_KEEP");
   const fs::path dir =
-      (keep ? fs::path(keep) : gf::test::scratch_root()) / ("diagnose_" + expected + (small ? "" : "_full"));
+      (keep ? fs::path(keep) : gf::test::scratch_root()) / ("diagnose_" + expected + size.suffix);
   const gf::test::DatasetRecipe recipe =
-      gf::test::recipe_for(hidden, small, small ? kSmallBalls : kFullBalls, draw_seed(hidden));
+      gf::test::recipe_for(hidden, size.small_recipe, size.data_balls, draw_seed(hidden));
   const auto start = std::chrono::steady_clock::now();
   const gf::test::GeneratedDataset data = gf::test::generate_dataset(recipe, dir / "data");
   const double generation_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -101,7 +118,7 @@ void require_diagnosis_finds(HiddenCause hidden, bool small) {
   std::ostringstream args;
   args << "diagnose " << data.folder.string() << " --out " << (dir / "out").string() << " --scene "
        << gf::test::base_scene_file().string();
-  if (small) args << " --balls " << kSmallBalls << " --seeds 2";
+  if (size.diagnosis_balls) args << " --balls " << size.diagnosis_balls << " --seeds " << size.seeds;
   const gf::test::CliRun run = gf::test::run_grainfrac(args.str(), dir / "diagnose.log");
   INFO("grainfrac " << args.str() << "\nexited " << run.exit_code << " after " << run.wall_s
                     << " s, output:\n"
@@ -115,7 +132,7 @@ void require_diagnosis_finds(HiddenCause hidden, bool small) {
   std::printf(
       "diagnosis%s: hidden %s (%s) -> named %s, gain %.3f (held-out RMSE %.3f -> %.3f MPa); "
       "generation %.1f s, diagnose %.1f s\n",
-      small ? "" : " (full)", expected.c_str(), data.effect.text.c_str(), named.c_str(), relative,
+      size.suffix, expected.c_str(), data.effect.text.c_str(), named.c_str(), relative,
       json_number(gain, "heldout_rmse_before_mpa"), json_number(gain, "heldout_rmse_after_mpa"), generation_s,
       run.wall_s);
   INFO("diagnosis.json: " << diagnosis.dump(1));
@@ -128,7 +145,7 @@ void require_diagnosis_finds(HiddenCause hidden, bool small) {
   CHECK_FALSE(candidates.empty());
   CHECK(named == expected);
   if (hidden != HiddenCause::none) {
-    CHECK(relative >= kMinimumGain);
+    CHECK(relative >= size.min_gain);
     CHECK(json_text(diagnosis.value("extended", nlohmann::json::object()), "cause") == expected);
     REQUIRE_FALSE(candidates.empty());
     CHECK(json_text(candidates[0], "cause") == expected);  // best first
@@ -139,54 +156,57 @@ void require_diagnosis_finds(HiddenCause hidden, bool small) {
 
 TEST_CASE("diagnose finds nothing in a control data set varying every condition",
           "[diagnosis][hidden-effect]") {
-  require_diagnosis_finds(HiddenCause::none, true);
+  require_diagnosis_finds(HiddenCause::none, kSmall);
 }
 
 TEST_CASE("diagnose names rate_dependence hidden as a power law in the strain rate",
           "[diagnosis][hidden-effect]") {
-  require_diagnosis_finds(HiddenCause::rate_dependence, true);
+  require_diagnosis_finds(HiddenCause::rate_dependence, kSmall);
 }
 
 TEST_CASE("diagnose names temperature_dependence hidden as an exponential in temperature",
           "[diagnosis][hidden-effect]") {
-  require_diagnosis_finds(HiddenCause::temperature_dependence, true);
+  require_diagnosis_finds(HiddenCause::temperature_dependence, kSmall);
 }
 
 TEST_CASE("diagnose names strength_heterogeneity hidden as lognormal bond strengths",
           "[.][diagnosis][hidden-effect][open]") {
-  require_diagnosis_finds(HiddenCause::strength_heterogeneity, true);
+  require_diagnosis_finds(HiddenCause::strength_heterogeneity, kSmall);
 }
 
-TEST_CASE("diagnose names seating_nonlinearity hidden as an exponential toe",
-          "[diagnosis][hidden-effect]") {
-  require_diagnosis_finds(HiddenCause::seating_nonlinearity, true);
+TEST_CASE("diagnose names seating_nonlinearity hidden as an exponential toe", "[diagnosis][hidden-effect]") {
+  require_diagnosis_finds(HiddenCause::seating_nonlinearity, kSmall);
 }
 
 TEST_CASE("diagnose names platen_friction hidden as a shape correction in W/H",
           "[.][diagnosis][hidden-effect][open]") {
-  require_diagnosis_finds(HiddenCause::platen_friction, true);
+  require_diagnosis_finds(HiddenCause::platen_friction, kSmall);
 }
 
 TEST_CASE("diagnose at full size finds nothing in the control data set", "[.diagnosis-full]") {
-  require_diagnosis_finds(HiddenCause::none, false);
+  require_diagnosis_finds(HiddenCause::none, kFull);
 }
 
 TEST_CASE("diagnose at full size names rate_dependence", "[.diagnosis-full]") {
-  require_diagnosis_finds(HiddenCause::rate_dependence, false);
+  require_diagnosis_finds(HiddenCause::rate_dependence, kFull);
 }
 
 TEST_CASE("diagnose at full size names temperature_dependence", "[.diagnosis-full]") {
-  require_diagnosis_finds(HiddenCause::temperature_dependence, false);
+  require_diagnosis_finds(HiddenCause::temperature_dependence, kFull);
 }
 
 TEST_CASE("diagnose at full size names strength_heterogeneity", "[.diagnosis-full]") {
-  require_diagnosis_finds(HiddenCause::strength_heterogeneity, false);
+  require_diagnosis_finds(HiddenCause::strength_heterogeneity, kFull);
 }
 
 TEST_CASE("diagnose at full size names seating_nonlinearity", "[.diagnosis-full]") {
-  require_diagnosis_finds(HiddenCause::seating_nonlinearity, false);
+  require_diagnosis_finds(HiddenCause::seating_nonlinearity, kFull);
 }
 
 TEST_CASE("diagnose at full size names platen_friction", "[.diagnosis-full]") {
-  require_diagnosis_finds(HiddenCause::platen_friction, false);
+  require_diagnosis_finds(HiddenCause::platen_friction, kFull);
+}
+
+TEST_CASE("diagnose names temperature_dependence in 9 curves at 600 balls", "[.diagnosis-speed]") {
+  require_diagnosis_finds(HiddenCause::temperature_dependence, kNineCurves);
 }

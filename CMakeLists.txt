@@ -97,7 +97,7 @@ message(STATUS "grainfrac: study cases over MPI ranks: ${GRAINFRAC_WITH_MPI} (GR
 add_compile_definitions(GRAINFRAC_VERSION="${PROJECT_VERSION}" GRAINFRAC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 # One static library per layer; each links only the layers below it:
-#   engine (ecs, kernels) <- scenes <- lab <- io <- case, studies;  lab <- calibration;
+#   engine (ecs, kernels) <- scenes <- lab <- io <- case, studies, calibration;
 #   jobs (threads and MPI ranks, below nothing of ours) <- studies, calibration, diagnosis;
 #   calibration, io <- diagnosis;
 #   the grainfrac executable (tools/commands) <- case, calibration, studies, diagnosis.
@@ -126,7 +126,7 @@ grainfrac_layer(grainfrac_case tools/case)           # one scene end to end into
 target_link_libraries(grainfrac_case PUBLIC grainfrac_io)
 grainfrac_layer(grainfrac_calibration tools/calibration)  # micro-parameters from measured data
 target_link_libraries(grainfrac_calibration PUBLIC grainfrac_lab nlohmann_json::nlohmann_json
-  PRIVATE grainfrac_jobs Eigen3::Eigen tomlplusplus::tomlplusplus)
+  PRIVATE grainfrac_io grainfrac_jobs Eigen3::Eigen tomlplusplus::tomlplusplus)
 grainfrac_layer(grainfrac_jobs tools/jobs)           # independent jobs over threads and MPI ranks
 target_link_libraries(grainfrac_jobs PUBLIC TBB::tbb)
 if(GRAINFRAC_WITH_MPI)

@@ -5,14 +5,15 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 
 #include "scenes/genesis.hpp"
+#include "tools/calibration/calibration_cache.hpp"
 #include "tools/calibration/calibration_model.hpp"
 
 namespace gf {
-namespace {
 
-nlohmann::json params_json(const MicroParameters& p) {
+nlohmann::json micro_parameters_json(const MicroParameters& p) {
   return {{"contact_modulus_Pa", p.contact_modulus},
           {"bond_modulus_Pa", p.bond_modulus},
           {"contact_stiffness_ratio", p.contact_stiffness_ratio},
@@ -22,6 +23,8 @@ nlohmann::json params_json(const MicroParameters& p) {
           {"friction", p.friction},
           {"platen_modulus_Pa", p.platen_modulus}};
 }
+
+namespace {
 
 nlohmann::json macro_json(const MacroProperties& m) {
   return {{"young_modulus_Pa", m.young}, {"poisson_ratio", m.poisson}, {"peak_stress_Pa", m.peak}};
@@ -38,7 +41,7 @@ nlohmann::json iteration_json(const CalibrationIteration& it) {
           {"stage", it.stage},
           {"step", it.step},
           {"seed", it.seed},
-          {"params", params_json(it.params)},
+          {"params", micro_parameters_json(it.params)},
           {"simulated", macro_json(it.simulated)},
           {"young_error", it.young_error},
           {"poisson_error", it.poisson_error},
@@ -76,7 +79,15 @@ StagedCalibration run_staged_calibration(const SceneDescription& given, const Ca
   const ContactMaterial packed_with = packing_contact(given.packing, given.materials);
   scene.packing.modulus = packed_with.modulus;
   scene.packing.stiffness_ratio = packed_with.stiffness_ratio;
-  const auto make_model = o.make_model ? o.make_model : packed_simulator_model;
+  const auto counts = std::make_shared<CalibrationRunCounts>();
+  const auto model_of = [&](const std::function<MacroModel(const SceneDescription&)>& make,
+                            const SceneDescription& model_scene) {
+    MacroModel m = make(model_scene);
+    return o.cache_folder.empty() ? m : cached_model(std::move(m), model_scene, o.cache_folder, counts);
+  };
+  const auto make_model = [&](const SceneDescription& model_scene) {
+    return model_of(o.make_model ? o.make_model : packed_simulator_model, model_scene);
+  };
   StagedCalibration c;
   c.targets = targets;
   c.start = c.params = micro_parameters_of(scene.materials);
@@ -112,7 +123,7 @@ StagedCalibration run_staged_calibration(const SceneDescription& given, const Ca
     if (c.stages.back().status != CalibrationStatus::Unreachable && !c.stages.back().iterations.empty()) {
       std::vector<uint64_t> seeds;
       for (int k = 0; k < o.seeds; ++k) seeds.push_back(seed + static_cast<uint64_t>(k));
-      const MacroModel check = o.make_check_model ? o.make_check_model(scene) : full;
+      const MacroModel check = o.make_check_model ? model_of(o.make_check_model, scene) : full;
       c.spread = seed_spread(check, c.params, seeds);
       c.mean_within_tolerance = worst_over_tolerance(c.spread.mean, targets, o) <= 1.0;
       if (o.mean_correction && !c.mean_within_tolerance) {
@@ -135,6 +146,8 @@ StagedCalibration run_staged_calibration(const SceneDescription& given, const Ca
   apply_micro_parameters(c.params, c.calibrated_scene.materials);
   c.calibrated_scene.name = scene.name + "-calibrated";
   c.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  c.runs_simulated = counts->simulated;
+  c.runs_from_cache = counts->from_cache;
   return c;
 }
 
@@ -165,8 +178,8 @@ nlohmann::json calibration_json(const StagedCalibration& c) {
   }
   j["stages"] = stages;
   j["iterations"] = runs;
-  j["start_params"] = params_json(c.start);
-  j["params"] = params_json(c.params);
+  j["start_params"] = micro_parameters_json(c.start);
+  j["params"] = micro_parameters_json(c.params);
   j["simulated_stage_result"] = macro_json(c.simulated);  // full specimen, packing of the search
   j["remaining_error_stage_result"] = errors_json(c.simulated, c.targets);
   j["seed_spread"] = spread_json(c.spread, c.targets);

@@ -10,7 +10,11 @@
 // spread is what a user gets. If the seed mean misses a tolerance, one secant step on the mean (the exact
 // scalings E ~ moduli, peak ~ strengths dominate it) corrects the parameters and the spread is run again
 // (kept only if the mean got closer).
+// With a cache folder every model run is kept there as it finishes (calibration_cache.hpp): a
+// rerun of the same calibration into it, or one after a kill, reads the finished runs and takes
+// the same steps to the same result, simulating only the rest.
 #pragma once
+#include <filesystem>
 #include <functional>
 #include <string>
 #include <vector>
@@ -36,6 +40,9 @@ struct StagedCalibrationOptions {
   // build the model of a scene for the stages and for the spread; defaults:
   // packed_simulator_model, and for the spread the full stage's model (its packings)
   std::function<MacroModel(const SceneDescription&)> make_model, make_check_model;
+  // finished runs read from and stored in this folder (calibration_cache.hpp; empty: none), so
+  // that a rerun or a resumed calibration simulates only what is not there
+  std::filesystem::path cache_folder;
 };
 
 struct StagedCalibration {
@@ -51,10 +58,15 @@ struct StagedCalibration {
   bool mean_within_tolerance = false;   // the final spread's mean meets every tolerance
   SceneDescription calibrated_scene;    // the scene with the calibrated micro-parameters
   double wall_s = 0.0;
+  size_t runs_simulated = 0, runs_from_cache = 0;  // model runs of this process (not in the JSON)
 };
 
 StagedCalibration run_staged_calibration(const SceneDescription& scene, const CalibrationTargets& targets,
                                          const StagedCalibrationOptions& options);
+
+// The micro-parameters as calibration.json holds them (SI units; doubles in their shortest
+// round-trip decimals, so the text names the parameters exactly).
+nlohmann::json micro_parameters_json(const MicroParameters& p);
 
 // calibration.json: targets, every run, final parameters and errors, spread, wall time.
 nlohmann::json calibration_json(const StagedCalibration& c);

@@ -2,10 +2,13 @@
 // that reproduce measured E, nu and peak strength (tools/calibration/calibration_run.hpp), print every
 // run, and write calibration.json and calibrated.toml (a scene `grainfrac run` takes directly).
 // Exit codes: 0 converged, 1 not converged within the run limits, 2 bad input or a target the
-// model cannot reach (the explanation names the reachable range). Under mpirun every rank runs
-// the same search and the seed spread goes over the ranks; rank 0 alone prints and writes.
+// model cannot reach (the explanation names the reachable range). Every model run is kept in
+// OUT/cache as it finishes (tools/calibration/calibration_cache.hpp): the same calibration rerun
+// into OUT, or after a kill, reads them back and simulates only the rest; the terminal says how
+// many came from the cache. Under mpirun every rank runs the same search and the seed spread
+// goes over the ranks; every rank reads and fills the cache, rank 0 alone prints and writes the
+// results.
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <memory>
 
@@ -69,6 +72,7 @@ int calibrate_command(CalibrateOptions o) {
                 targets.peak * 1e-6, targets.source.c_str(), scene.name.c_str());
     o.staged.on_iteration = print_iteration;
   }
+  o.staged.cache_folder = std::filesystem::path(o.out) / "cache";
   StagedCalibration c;
   try {
     c = run_staged_calibration(scene, targets, o.staged);
@@ -83,7 +87,10 @@ int calibrate_command(CalibrateOptions o) {
   const std::filesystem::path dir(o.out);
   write_json(dir / "calibration.json", calibration_json(c));
   c.calibrated_scene.output.folder = (dir / "calibrated-run").string();
-  std::ofstream(dir / "calibrated.toml") << write_scene(c.calibrated_scene);
+  write_text(dir / "calibrated.toml", write_scene(c.calibrated_scene));
+  std::printf("model runs: %zu simulated, %zu read from the cache %s%s\n", c.runs_simulated,
+              c.runs_from_cache, o.staged.cache_folder.string().c_str(),
+              rank_place().size > 1 ? " (this rank's; the other ranks ran some of the seed spread)" : "");
   std::printf("status: %s: %s\n", to_string(c.status), c.explanation.c_str());
   if (c.status != CalibrationStatus::Unreachable) {
     const MicroParameters& p = c.params;

@@ -1,14 +1,14 @@
-// run_cache.hpp: finished simulations on disk, so that an interrupted diagnosis resumes without
-// redoing them. One JSON file per run in the cache folder (OUT_DIR/cache), named by a 64-bit
-// FNV-1a hash of the run's key text (the resolved packing and run scenes and the program
-// version, simulations.hpp); the file holds the key text itself, which a lookup compares, so a
-// hash collision or a file of another version is a miss, not a wrong curve. Files are written
-// under a temporary name and renamed, so a run killed while writing leaves no half file.
+// run_cache.hpp: a diagnosis's finished simulations on disk, so that an interrupted diagnosis
+// resumes without redoing them: its curves in the result cache of tools/io/result_cache.hpp (one
+// JSON file per run in OUT_DIR/cache, named by the hash of the run's key text: the resolved
+// packing and run scenes and the program version, simulations.hpp). This file says what a
+// diagnosis run's result is (SimulatedCurve) and how it is written in a cache entry.
 #pragma once
 #include <filesystem>
 #include <optional>
 #include <string>
 
+#include "tools/io/result_cache.hpp"
 #include "tools/lab/curve_features.hpp"
 
 namespace gf::diagnosis {
@@ -22,19 +22,17 @@ struct SimulatedCurve {
 
 class RunCache {
  public:
-  explicit RunCache(std::filesystem::path folder);
+  explicit RunCache(std::filesystem::path folder) : results_(std::move(folder)) {}
   std::optional<SimulatedCurve> load(const std::string& key_text) const;
   void store(const std::string& key_text, const SimulatedCurve& run) const;
 
-  static std::string hash(const std::string& key_text);  // 16 hex digits
   // A run as the text of its cache file, and back: nothing if the text is not of this key or
   // unreadable. Every double survives the round trip bit for bit (shortest round-trip decimal).
   static std::string text(const std::string& key_text, const SimulatedCurve& run);
   static std::optional<SimulatedCurve> parse(const std::string& key_text, const std::string& text);
 
  private:
-  std::filesystem::path file_of(const std::string& key_text) const;
-  std::filesystem::path folder_;
+  ResultCache results_;
 };
 
 }  // namespace gf::diagnosis

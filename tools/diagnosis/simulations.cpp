@@ -24,8 +24,9 @@ struct Simulator::Packed {
   Specimen specimen;
 };
 
-// Raise when the way a run is made or recorded changes, so that older cache files are misses.
-constexpr int kRunProcedure = 2;  // 2: the run scene's extensions applied
+// Raise when the way a run is made or recorded changes, so that older cache files are misses
+// (2: the run scene's extensions applied; 3: entries of tools/io/result_cache.hpp).
+constexpr int kRunProcedure = 3;
 
 void apply_run_materials(World& w, const SceneDescription& packing, const SceneDescription& run) {
   const Materials m = extended_materials(run, scene_grain_shape(run.grain).height());

@@ -24,8 +24,10 @@ void write_file_atomically(const std::filesystem::path& file, std::string_view b
     std::filesystem::create_directories(file.parent_path(), ec);
     if (ec) throw output_error(file, "cannot create its folder", ec.value());
   }
+  char host[256] = "host";
+  ::gethostname(host, sizeof host - 1);  // truncated names stay terminated (the last byte stays 0)
   const std::filesystem::path temporary =
-      file.string() + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
+      file.string() + ".tmp-" + host + "-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
   const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) throw output_error(file, "cannot create " + temporary.filename().string(), errno);
   const auto fail = [&](const char* what, int error_number) {

@@ -1,9 +1,10 @@
 // atomic_file.hpp: writing a file so that it is either complete or absent. The bytes go to a
-// temporary name in the target's own folder (NAME.tmp-PID-N, N counting per process, so
-// concurrent writers never share one); every write, the fsync and the close are checked; then
-// the temporary is renamed over the target, which rename(2) does atomically within one file
-// system. On any failure the temporary is removed and OutputError names the target and the
-// reason ("No space left on device", "File too large"); the target keeps what it held before.
+// temporary name in the target's own folder (NAME.tmp-HOST-PID-N, N counting per process, so
+// concurrent writers never share one, not even processes of two hosts on one shared file
+// system); every write, the fsync and the close are checked; then the temporary is renamed over
+// the target, which rename(2) does atomically within one file system. On any failure the
+// temporary is removed and OutputError names the target and the reason ("No space left on
+// device", "File too large"); the target keeps what it held before.
 #pragma once
 #include <filesystem>
 #include <stdexcept>

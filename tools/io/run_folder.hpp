@@ -23,7 +23,7 @@ class RunFolder {
   enum class Start {
     Fresh,   // a new run: the staging folder is emptied
     Resume,  // continuing a checkpoint: the staging folder must exist and is kept, but for the
-             // temporaries of writes cut off by the kill (NAME.tmp-PID-N, atomic_file.hpp)
+             // temporaries of writes cut off by the kill (NAME.tmp-HOST-PID-N, atomic_file.hpp)
   };
   // Claims DIR (see the header). Throws std::invalid_argument if DIR may not be replaced or
   // (Resume) there is no staging folder, OutputError if the staging folder cannot be made,

@@ -7,48 +7,11 @@
 
 #include <cmath>
 
+#include "synthetic_model.hpp"
 #include "tools/calibration/calibration.hpp"
 
-namespace {
-
 using namespace gf;
-
-// A smooth stand-in for the simulator with the same qualitative laws as a bonded packing:
-// E proportional to the modulus and falling with the stiffness ratio, nu rising with the
-// stiffness ratio towards a ceiling of ~0.26, the peak proportional to the bond strength with
-// weak couplings to the ratio and the modulus. `noise` adds a seed-dependent relative offset.
-MacroProperties synthetic(const MicroParameters& p, uint64_t seed, double noise = 0.0) {
-  const double k = p.contact_stiffness_ratio;
-  const double jitter = noise * (static_cast<double>(seed % 7) - 3.0) / 3.0;
-  MacroProperties m;
-  m.young = 1.38 * p.contact_modulus * (1.0 + 0.5 / k) / (1.0 + 0.5 / 1.175) * (1.0 + jitter);
-  m.poisson = 0.02 + 0.28 * (k - 1.0) / (k + 1.5) + 0.01 * std::log(p.tensile_strength / 11.2e6);
-  m.peak = 1.35 * p.tensile_strength * (1.0 + 0.05 * std::log(k)) *
-           std::pow(p.contact_modulus / 424e6, 0.03) * (1.0 - jitter);
-  return m;
-}
-
-MicroParameters paper_table3() {
-  Materials m;  // defaults = paper Tab. 3
-  return micro_parameters_of(m);
-}
-
-MicroParameters with(MicroParameters p, double modulus, double ratio, double strength) {
-  p.contact_modulus = p.bond_modulus = p.platen_modulus = modulus;
-  p.contact_stiffness_ratio = p.bond_stiffness_ratio = ratio;
-  p.tensile_strength = p.cohesion = strength;
-  return p;
-}
-
-CalibrationTargets targets_of(const MacroProperties& m, bool with_poisson = true) {
-  CalibrationTargets t;
-  t.young = m.young;
-  t.peak = m.peak;
-  if (with_poisson) t.poisson = m.poisson;
-  return t;
-}
-
-}  // namespace
+using namespace gf::test;
 
 TEST_CASE("calibration recovers the parameters that produced the targets", "[unit][calibration]") {
   const MacroModel model = [](const MicroParameters& p, uint64_t seed) { return synthetic(p, seed); };

@@ -11,7 +11,8 @@
 #   4. a study whose second case fails (a joint plane moved out of the grain): the failure is
 #      reported by rank 0, the other case finishes, exit 1;
 #   5. `grainfrac calibrate` on the lattice box with its seed spread over 2 ranks: the same
-#      calibration.json (wall times aside) and calibrated.toml as the local run;
+#      calibration.json (wall times aside) and calibrated.toml as the local run, and again when
+#      rerun at 2 ranks into its folder, every run then read from the cache;
 #   6. `grainfrac diagnose` on a three-curve data set, its simulations over 2 ranks: the same
 #      diagnosis.json (wall times aside) as the local run.
 # Every run is given the same relative output folder from its own working folder, so that the
@@ -150,6 +151,15 @@ for f in calibration.json calibrated.toml; do
 done
 grep -q '"seed_spread"' "$scratch/cal_n2/calibration/calibration.json" || fail "calibrate: no seed spread"
 echo "study_ranks.sh: calibrate: calibration.json and calibrated.toml identical at 2 ranks"
+# ... and rerun at 2 ranks into the same folder: every run read from its cache, the same files.
+(cd "$scratch/cal_n2" && ranks 2 "${calibrate[@]}" > log2.txt 2>&1) || true
+grep -q "model runs: 0 simulated" "$scratch/cal_n2/log2.txt" ||
+  { cat "$scratch/cal_n2/log2.txt" >&2; fail "calibrate: the rerun at 2 ranks simulated runs its cache holds"; }
+for f in calibration.json calibrated.toml; do
+  diff <(grep -v '"wall_' "$scratch/cal_local/calibration/$f") <(grep -v '"wall_' "$scratch/cal_n2/calibration/$f") >&2 ||
+    fail "calibrate: $f differs after the rerun from the cache at 2 ranks"
+done
+echo "study_ranks.sh: calibrate: the rerun at 2 ranks read every run from the cache, same files"
 # 6. Diagnosis: three synthetic curves (a parabola to the peak, then a linear fall), 100 balls.
 data=$scratch/tiny_dataset
 mkdir -p "$data"

@@ -59,10 +59,9 @@ nlohmann::json without_wall_times(nlohmann::json j) {
   if (j.is_object()) {
     j.erase("wall_s");
     j.erase("wall_time_s");
-    for (auto& [key, value] : j.items()) value = without_wall_times(value);
-  } else if (j.is_array()) {
-    for (auto& value : j) value = without_wall_times(value);
   }
+  if (j.is_structured())
+    for (auto& value : j) value = without_wall_times(value);
   return j;
 }
 

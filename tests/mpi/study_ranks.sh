@@ -31,6 +31,17 @@ ranks() { local n=$1; shift; "$mpiexec" -n "$n" --oversubscribe "$grainfrac" -t 
 
 fail() { echo "study_ranks.sh: $*" >&2; exit 1; }
 
+# wait_for COMMAND...: until COMMAND succeeds or the launch in the background ($launch) has
+# ended, however long that takes (no fixed wait: under ASan a genesis takes several times
+# longer, and a 60 s wait once ran out before rank 1's case had saved its checkpoint). Its
+# status: COMMAND's, once more after the launch ended.
+wait_for() {
+  until "$@"; do
+    kill -0 "$launch" 2>/dev/null || { "$@"; return; }
+    sleep 0.02
+  done
+}
+
 # The files of run folder $1 with the wall-time fields taken out, one line per file and line, so
 # that two runs compare with one diff. The rank logs, the terminal logs beside the study folder and
 # the PNGs (rendered from the .dat and .gp compared) are left out.
@@ -72,7 +83,7 @@ cd "$scratch/kill"
 ranks 2 study "$study" -j 1 --out lattice_smoke > log1.txt 2>&1 &
 launch=$!
 rank1_log=lattice_smoke/logs/rank_1.log
-for _ in $(seq 600); do grep -q "taken" "$rank1_log" 2>/dev/null && break; sleep 0.1; done
+wait_for grep -q "taken" "$rank1_log" 2>/dev/null || true
 pid=$(sed -nE 's/.*rank 1 of 2, pid ([0-9]+).*/\1/p' "$rank1_log" | tail -1)
 [[ -n "$pid" ]] || fail "kill: no pid in $rank1_log"
 kill -9 "$pid" 2>/dev/null || true
@@ -99,8 +110,8 @@ cd "$scratch/two_kill"
 ranks 2 study "$two" -j 1 --out two > log1.txt 2>&1 &
 launch=$!
 checkpoint=two/surface/defect_percent_10/seed_1.partial/checkpoint.gfck
-for _ in $(seq 3000); do [[ -f $checkpoint ]] && break; sleep 0.02; done
-[[ -f $checkpoint ]] || fail "kill rank 0: rank 1's case saved no checkpoint after its genesis"
+wait_for test -f "$checkpoint" ||
+  { cat log1.txt two/logs/rank_1.log >&2; fail "kill rank 0: rank 1's case saved no checkpoint after its genesis"; }
 pid=$(sed -nE 's/.*rank 0 of 2, pid ([0-9]+).*/\1/p' two/logs/rank_0.log | tail -1)
 kill -9 "$pid" || fail "kill rank 0: rank 0 (pid $pid) had exited before rank 1's case compressed"
 wait "$launch" && fail "kill rank 0: the launch exited 0"

@@ -1,6 +1,6 @@
 // synthetic_model.hpp: a smooth stand-in for the simulator as a calibration model, with a known
 // answer (the calibration tests recover the parameters that produced its targets), and the
-// helpers that set up its parameters and targets.
+// functions that set up its parameters and targets.
 #pragma once
 #include <cmath>
 #include <cstdint>

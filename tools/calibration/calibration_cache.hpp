@@ -11,7 +11,8 @@
 // parameters is another key: not used.
 // Threads and MPI ranks: lookups and stores are independent file operations (an entry is written
 // atomically under a temporary name of its own host and process), so every rank reads and
-// writes the folder directly; ranks that all run one search store the same bytes in one entry.
+// writes the folder directly; ranks that all run one search each store its entries, the last
+// rename winning (they differ only in the wall time recorded).
 #pragma once
 #include <atomic>
 #include <cstddef>

@@ -3,8 +3,8 @@
 # and the presets of CMakePresets.json; any finding, and any stage that runs nothing, exits 1.
 #  asan  ASan+UBSan build (warnings as errors) of the tests and the libFuzzer targets; ctest runs
 #        the [unit] cases: parsing, tables, laws row by row, I/O and the command line, where memory
-#        errors and UB live (not mpi_study_ranks: several hundred CPU s instrumented, its
-#        half-size cases alone over 160; its "kill rank 0" step, which once waited a fixed 60 s
+#        errors and UB live (not mpi_study_ranks: several hundred CPU s instrumented, 291 up
+#        to its kill of rank 0; its "kill rank 0" step, which once waited a fixed 60 s
 #        for rank 1's checkpoint, now waits for the file as long as the launch lives;
 #        `ctest --preset asan` runs it, leak checking off: CMakeLists.txt says why; its
 #        resume found the checkpoint finding that a [unit] case now covers). Not the whole

@@ -11,7 +11,8 @@
 #   4. a study whose second case fails (a joint plane moved out of the grain): the failure is
 #      reported by rank 0, the other case finishes, exit 1;
 #   5. `grainfrac calibrate` on the lattice box with its seed spread over 2 ranks: the same
-#      calibration.json (wall times aside) and calibrated.toml as the local run;
+#      calibration.json (wall times aside) and calibrated.toml as the local run, and again when
+#      rerun at 2 ranks into its folder, every run then read from the cache;
 #   6. `grainfrac diagnose` on a three-curve data set, its simulations over 2 ranks: the same
 #      diagnosis.json (wall times aside) as the local run.
 # Every run is given the same relative output folder from its own working folder, so that the
@@ -29,6 +30,17 @@ export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 ranks() { local n=$1; shift; "$mpiexec" -n "$n" --oversubscribe "$grainfrac" -t 1 "$@"; }
 
 fail() { echo "study_ranks.sh: $*" >&2; exit 1; }
+
+# wait_for COMMAND...: until COMMAND succeeds or the launch in the background ($launch) has
+# ended, however long that takes (no fixed wait: under ASan a genesis takes several times
+# longer, and a 60 s wait once ran out before rank 1's case had saved its checkpoint). Its
+# status: COMMAND's, once more after the launch ended.
+wait_for() {
+  until "$@"; do
+    kill -0 "$launch" 2>/dev/null || { "$@"; return; }
+    sleep 0.02
+  done
+}
 
 # The files of run folder $1 with the wall-time fields taken out, one line per file and line, so
 # that two runs compare with one diff. The rank logs, the terminal logs beside the study folder and
@@ -71,7 +83,7 @@ cd "$scratch/kill"
 ranks 2 study "$study" -j 1 --out lattice_smoke > log1.txt 2>&1 &
 launch=$!
 rank1_log=lattice_smoke/logs/rank_1.log
-for _ in $(seq 600); do grep -q "taken" "$rank1_log" 2>/dev/null && break; sleep 0.1; done
+wait_for grep -q "taken" "$rank1_log" 2>/dev/null || true
 pid=$(sed -nE 's/.*rank 1 of 2, pid ([0-9]+).*/\1/p' "$rank1_log" | tail -1)
 [[ -n "$pid" ]] || fail "kill: no pid in $rank1_log"
 kill -9 "$pid" 2>/dev/null || true
@@ -98,8 +110,8 @@ cd "$scratch/two_kill"
 ranks 2 study "$two" -j 1 --out two > log1.txt 2>&1 &
 launch=$!
 checkpoint=two/surface/defect_percent_10/seed_1.partial/checkpoint.gfck
-for _ in $(seq 3000); do [[ -f $checkpoint ]] && break; sleep 0.02; done
-[[ -f $checkpoint ]] || fail "kill rank 0: rank 1's case saved no checkpoint after its genesis"
+wait_for test -f "$checkpoint" ||
+  { cat log1.txt two/logs/rank_1.log >&2; fail "kill rank 0: rank 1's case saved no checkpoint after its genesis"; }
 pid=$(sed -nE 's/.*rank 0 of 2, pid ([0-9]+).*/\1/p' two/logs/rank_0.log | tail -1)
 kill -9 "$pid" || fail "kill rank 0: rank 0 (pid $pid) had exited before rank 1's case compressed"
 wait "$launch" && fail "kill rank 0: the launch exited 0"
@@ -150,6 +162,15 @@ for f in calibration.json calibrated.toml; do
 done
 grep -q '"seed_spread"' "$scratch/cal_n2/calibration/calibration.json" || fail "calibrate: no seed spread"
 echo "study_ranks.sh: calibrate: calibration.json and calibrated.toml identical at 2 ranks"
+# ... and rerun at 2 ranks into the same folder: every run read from its cache, the same files.
+(cd "$scratch/cal_n2" && ranks 2 "${calibrate[@]}" > log2.txt 2>&1) || true
+grep -q "model runs: 0 simulated" "$scratch/cal_n2/log2.txt" ||
+  { cat "$scratch/cal_n2/log2.txt" >&2; fail "calibrate: the rerun at 2 ranks simulated runs its cache holds"; }
+for f in calibration.json calibrated.toml; do
+  diff <(grep -v '"wall_' "$scratch/cal_local/calibration/$f") <(grep -v '"wall_' "$scratch/cal_n2/calibration/$f") >&2 ||
+    fail "calibrate: $f differs after the rerun from the cache at 2 ranks"
+done
+echo "study_ranks.sh: calibrate: the rerun at 2 ranks read every run from the cache, same files"
 # 6. Diagnosis: three synthetic curves (a parabola to the peak, then a linear fall), 100 balls.
 data=$scratch/tiny_dataset
 mkdir -p "$data"

@@ -7,9 +7,14 @@
 // To update (only for a change that is meant to alter results, and say so in its commit
 // message): run `build/grainfrac_tests "[golden]"`; each failing CHECK prints the hash it got as
 // "0x... == 0x..." (got == expected); copy the new values into kGolden below. The values are
-// the bits of the GCC 12 Release build on x86-64 (-ffp-contract=off; the laws use only correctly
-// rounded operations, so other compilers are expected to agree, which the TSan build of clang 14
-// checks when it runs these cases); a compiler that differs needs its own table.
+// the bits of the GCC 12 Release build on x86-64. One table serves every compiler: with
+// -ffp-contract=off the laws use correctly rounded operations and glibc's libm, the same for
+// any compiler, so clang 14 gives the same bits (its Release -O3 build and the TSan stage's -O1
+// build, where these cases run in CI). A compiler that differs has found a bug (an unspecified
+// order of evaluation, an uninitialised value), not a new table: the crushed block once drew its
+// random radii and jitters as two arguments of one call, which GCC and clang evaluate in
+// opposite orders, so clang built another block; "crushed_block_built" checks the block before
+// any step, so that a difference in the fixture is told from one in the engine.
 #include <catch2/catch.hpp>
 
 #include <tbb/task_arena.h>
@@ -32,6 +37,7 @@ struct Golden {
 };
 constexpr Golden kGolden[] = {
     {"lattice_box", 0x0ad835becf71997bull},  // 2026-12-17: the merge of the every-step stop rules and monitor
+    {"crushed_block_built", 0x7d1026e2327fc741ull},
     {"crushed_block", 0x9867c6e14531b955ull},
     {"paper_small", 0x6eaa10ada734ab26ull},  // 2026-12-17: the paper scene in the PFC 4 convention
 };
@@ -52,6 +58,17 @@ uint64_t loaded_scene_hash(const SceneDescription& scene, uint64_t steps, int th
     run_compression(w, scene.loading, run);
   });
   return test::state_hash(w);
+}
+
+// The crushed block as built, before any step: its balls' positions and radii and its bonds. A
+// difference here is in the fixture (tests/worlds.hpp), not in the engine.
+uint64_t built_block_hash(const World& w) {
+  uint64_t h = 1469598103934665603ull;
+  test::hash_bytes(h, w.particles.position);
+  test::hash_bytes(h, w.particles.radius);
+  test::hash_bytes(h, w.bonds.i);
+  test::hash_bytes(h, w.bonds.j);
+  return h;
 }
 
 uint64_t crushed_block_hash(int threads) {
@@ -90,6 +107,7 @@ TEST_CASE("golden state hash: the bonded lattice after 2000 loading steps", "[de
 }
 
 TEST_CASE("golden state hash: the crushed block after 3000 steps", "[determinism][golden]") {
+  check_golden("crushed_block_built", built_block_hash(test::crushed_block()));
   for (int threads : {1, 2}) {
     CAPTURE(threads);
     check_golden("crushed_block", crushed_block_hash(threads));

@@ -56,11 +56,17 @@ inline World crushed_block() {
   auto unit = [&] { return static_cast<double>(rng() >> 11) * 0x1.0p-53; };
   const double R = 0.25e-3, d = 2 * R;
   const int n = 9;
+  // The draws are sequenced one statement each: as two arguments of add_particle they would be
+  // evaluated in an order the standard leaves unspecified (GCC 12 drew the radius first, clang 14
+  // the jitter first: two different blocks). This is the order GCC took, so the golden hash stays.
   for (int k = 0; k < 2 * n; ++k)
     for (int j = 0; j < n; ++j)
-      for (int i = 0; i < n; ++i)
-        w.add_particle({R + d * i + 0.05 * R * unit(), R + d * j + 0.05 * R * unit(), R + d * k},
-                       R * (0.9 + 0.1 * unit()));
+      for (int i = 0; i < n; ++i) {
+        const double radius = R * (0.9 + 0.1 * unit());
+        const double jitter_x = 0.05 * R * unit();
+        const double jitter_y = 0.05 * R * unit();
+        w.add_particle({R + d * i + jitter_x, R + d * j + jitter_y, R + d * k}, radius);
+      }
   w.add_wall("bottom", WallKind::Platen, {0, 0, 0}, {0, 0, 1}, 0.0);
   w.add_wall("top", WallKind::Platen, {0, 0, d * 2 * n}, {0, 0, -1}, 0.0);
   install_bonds(w, w.materials.bond, 0.3 * R);

@@ -15,6 +15,7 @@ PACKAGES=(
   gnuplot-nox              # plots (stress-strain, crack views) as PNG
   openmpi-bin libopenmpi-dev  # MPI: study cases over the ranks of `mpirun` (optional in CMake)
   clang-14 libclang-rt-14-dev  # ASan/UBSan/TSan builds and libFuzzer (tools/test_sanitized.sh)
+  dpkg-dev debian-archive-keyring  # apt-get source of onetbb for its TSan build (tools/tsan_onetbb.sh)
   clang-format-14 clang-tidy-14  # style gate (tools/check_style.sh)
 )
 missing=()

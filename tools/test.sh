@@ -8,8 +8,9 @@
 #  style       tools/check_style.sh: clang-format on every C++ file, clang-tidy on
 #              tools/style_checked_files.txt.
 #  sanitizers  tools/test_sanitized.sh: the [unit] cases under ASan+UBSan, then one bounded
-#              libFuzzer run per target in that build (what it covers and why: there; its tsan
-#              stage is not in CI yet).
+#              libFuzzer run per target in that build, then the [determinism] cases under TSan
+#              with a libtbb built with TSan from Debian's source (fetched from deb.debian.org:
+#              CI needs the network there too); what each covers and why: there.
 # Budget (CI: 2 cores, clean clone, no ccache): the whole script about 25 min of wall time, i.e.
 # about 50 min of CPU; the measured CPU per stage is in README "Reliability".
 # --quick: the release stage only (a developer's loop; CI runs every stage).

@@ -18,23 +18,23 @@
 #        that executed fewer inputs than asked. FUZZ_RUNS scales every count.
 #  tsan  TSan build of engine, scenes and lab and the test files that hold the [determinism]
 #        cases; ctest runs those cases, which run the engine's parallel kernels (oneTBB) at several
-#        thread counts. Debian's libtbb is not instrumented: TSan would see none of the
-#        scheduler's synchronisation and report every parallel loop body as a race with the code
-#        around the loop, in our frames, where no libtbb-scoped suppression can tell it from a real
-#        race; so the stage first builds libtbb itself with TSan from Debian's source of the
-#        installed version (tools/tsan_onetbb.sh, into build-tsan/onetbb) and checks that the
+#        thread counts, and the golden state hashes, whose GCC values clang must give too
+#        (tests/test_golden_hashes.cpp says why one table serves both). Debian's libtbb is not
+#        instrumented: TSan would see none of the scheduler's synchronisation and report every
+#        parallel loop body as a race with the code around the loop, in our frames, where no
+#        libtbb-scoped suppression can tell it from a real race; so the stage first builds libtbb
+#        itself with TSan from Debian's source of the installed version (tools/tsan_onetbb.sh,
+#        into build-tsan/onetbb; it fails if the source cannot be fetched) and checks that the
 #        tests load it. The engine has no std::thread backend to run the loops on instead.
-# STAGES picks stages (default "asan fuzz", what CI runs; "asan fuzz tsan" runs all three). CPU,
-# clean folders, no ccache (README "Reliability"): asan ~1,290 s (1,136 s measured before two test
-# files were added), fuzz then ~100 s (its build is the asan one), tsan 622 s (281 s libtbb and
-# its build, the rest its 16 cases: no race report). With release ~1,120 s and style ~15 s, asan and fuzz keep CI near 42 min
-# of the 50 min of CPU that 25 min on 2 cores give. tsan stays out of the default: its golden
-# hash of the crushed block differs under clang 14 (the same at 1 and 2 threads: a compiler-
-# dependent result, not a race, not yet explained), and with it CI would need ~52 min of CPU.
+# STAGES picks stages (default "asan fuzz tsan", what CI runs). CPU, clean folders, no ccache
+# (README "Reliability"): asan ~1,290 s (1,136 s measured before two test files were added),
+# fuzz then ~100 s (its build is the asan one), tsan ~620 s (the libtbb fetch and build, the
+# TSan build, its 16 cases: no race report). With release ~1,000 s and style ~45 s, CI takes
+# ~2,550 of the ~3,000 CPU s that 25 min on 2 cores give.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=$(nproc)
-stages=${STAGES:-asan fuzz}
+stages=${STAGES:-asan fuzz tsan}
 # Executions per target: 96 s of CPU for the three (measured 2026-12-17 under ASan+UBSan, seed 1,
 # so CI repeats the run of the README's table).
 declare -A fuzz_runs=([scene]=300000 [dataset]=300000 [mesh]=450000)

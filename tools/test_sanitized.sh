@@ -27,10 +27,9 @@
 #        into build-tsan/onetbb; it fails if the source cannot be fetched) and checks that the
 #        tests load it. The engine has no std::thread backend to run the loops on instead.
 # STAGES picks stages (default "asan fuzz tsan", what CI runs). CPU, clean folders, no ccache
-# (README "Reliability"): asan ~1,290 s (1,136 s measured before two test files were added),
-# fuzz then ~100 s (its build is the asan one), tsan ~620 s (the libtbb fetch and build, the
-# TSan build, its 16 cases: no race report). With release ~1,000 s and style ~45 s, CI takes
-# ~2,550 of the ~3,000 CPU s that 25 min on 2 cores give.
+# (README "Reliability"): asan and fuzz 893 s together (the last clean CI), tsan 565 s (measured
+# alone: the libtbb fetch and build, the TSan build, its 17 cases, no race report). With release
+# 972 s and style 44 s, CI takes ~2,470 of the ~3,000 CPU s that 25 min on 2 cores give.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=$(nproc)

@@ -450,7 +450,8 @@ TEST_CASE("input: check refuses the joint normals that run refuses", "[unit][inp
 }
 
 TEST_CASE("input: integer flags are whole decimal numbers in range", "[unit][input][cli]") {
-  // Before: --shard 0/2/3 ran shard 0/2, --seed 18446744073709551616 ran seed 2^64 - 1, 010 was 8.
+  // Before: --shard 0/2/3 ran shard 0/2, --seed 18446744073709551616 ran seed 2^64 - 1, 010 was 8
+  // (diagnose --balls 010 too).
   const fs::path scene =
       write("flags.toml", "name = \"lat\"\n[grain]\nshape = \"lattice\"\n[packing]\nradius_min_mm = 0.2\n");
   const fs::path study = write("flag_study.toml",
@@ -471,4 +472,12 @@ TEST_CASE("input: integer flags are whole decimal numbers in range", "[unit][inp
   }
   CHECK(grainfrac("-t 010 check " + scene.string()).code == 2);
   CHECK(grainfrac("-t 1 check " + scene.string()).code == 0);
+  // diagnose's counts: refused while the flags are parsed, before the data set is read (so a
+  // missing data set cannot be what exits 2: the message is checked).
+  for (const char* flag : {"--balls 010", "--balls 0x100", "--seeds 02", "--jobs 1e1", "--balls 49"}) {
+    CAPTURE(flag);
+    const Cli r = grainfrac("diagnose no_such_dataset --out " + scratch("flag_diag").string() + " " + flag);
+    CHECK(r.code == 2);
+    CHECK_THAT(r.output, Catch::Contains("expected a decimal integer in"));
+  }
 }

@@ -63,13 +63,13 @@ Runner add_diagnose_command(CLI::App& app) {
       ->required();
   cmd->add_option("--scene", o->scene, "base scene (default: the paper's intact grain)");
   cmd->add_option("--balls", o->balls, "balls of the median specimen")
-      ->check(CLI::Range(50, 2000000))
+      ->check(decimal_count(50, 2000000))
       ->capture_default_str();
   cmd->add_option("--seeds", o->seeds, "packing seeds per specimen geometry")
-      ->check(CLI::Range(1, 20))
+      ->check(decimal_count(1, 20))
       ->capture_default_str();
   cmd->add_option("--jobs", o->jobs, "concurrent simulations (0: the worker thread count, -t)")
-      ->check(CLI::Range(0, 256));
+      ->check(decimal_count(0, 256));
   cmd->add_option("--min-gain", o->min_gain, "held-out gain a named cause must exceed")
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();

@@ -59,6 +59,21 @@ Cli grainfrac(const std::string& args, int seconds = 60) {
 
 const std::string& kSmall = gf::test::kSmallScene;  // text appended starts at line 11
 
+// A small bonded lattice, and a study over its ball friction with one series on it (the cases
+// below check the line numbers their errors name in this text).
+const std::string kLatticeScene =
+    "name = \"lat\"\n[grain]\nshape = \"lattice\"\n[packing]\nradius_min_mm = 0.2\n";
+
+fs::path write_friction_study(const std::string& file, const std::string& seeds, const std::string& values,
+                              const std::string& series_name) {
+  const fs::path base = write(file + ".base.toml", kLatticeScene);
+  return write(file, "[study]\nname = \"s\"\nseeds = [" + seeds +
+                         "]\n[parameter]\nname = \"p\"\n"
+                         "key = \"material.friction\"\nvalues = [" +
+                         values + "]\n[[series]]\nname = \"" + series_name + "\"\nscene = \"" +
+                         base.string() + "\"\n");
+}
+
 std::string scene_error(const std::string& text) {
   try {
     gf::parse_scene_text(text, "bad.toml");
@@ -198,26 +213,14 @@ TEST_CASE("input: names are plain file names, so no output escapes its folder", 
              Catch::Contains("bad.toml:1: name: expected a plain file name"));
   CHECK_THAT(scene_error("name = \"..\"\n" + kSmall.substr(kSmall.find('\n') + 1)),
              Catch::Contains("plain file name"));
-  const fs::path base = write(
-      "study_base.toml", "name = \"lat\"\n[grain]\nshape = \"lattice\"\n[packing]\nradius_min_mm = 0.2\n");
-  const fs::path study = write("dotdot_study.toml",
-                               "[study]\nname = \"s\"\nseeds = [1]\n[parameter]\nname = \"p\"\n"
-                               "key = \"material.friction\"\nvalues = [0.5]\n[[series]]\nname = \"..\"\n"
-                               "scene = \"" +
-                                   base.string() + "\"\n");
+  const fs::path study = write_friction_study("dotdot_study.toml", "1", "0.5", "..");
   CHECK_THROWS_WITH(gf::load_study_file(study), Catch::Contains("dotdot_study.toml:9: series.name") &&
                                                     Catch::Contains("not \".\" or \"..\""));
 }
 
 TEST_CASE("input: a study value that the scene refuses is refused with the study file named",
           "[unit][input]") {
-  const fs::path base = write(
-      "friction_base.toml", "name = \"lat\"\n[grain]\nshape = \"lattice\"\n[packing]\nradius_min_mm = 0.2\n");
-  const fs::path study = write("neg_study.toml",
-                               "[study]\nname = \"s\"\nseeds = [1]\n[parameter]\nname = \"p\"\n"
-                               "key = \"material.friction\"\nvalues = [0.5, -1]\n[[series]]\nname = \"a\"\n"
-                               "scene = \"" +
-                                   base.string() + "\"\n");
+  const fs::path study = write_friction_study("neg_study.toml", "1", "0.5, -1", "a");
   CHECK_THROWS_WITH(gf::enumerate_cases(gf::load_study_file(study)),
                     Catch::Contains("neg_study.toml:6: parameter.values") && Catch::Contains("value -1") &&
                         Catch::Contains("material.friction: expected a number >= 0"));
@@ -452,13 +455,8 @@ TEST_CASE("input: check refuses the joint normals that run refuses", "[unit][inp
 TEST_CASE("input: integer flags are whole decimal numbers in range", "[unit][input][cli]") {
   // Before: --shard 0/2/3 ran shard 0/2, --seed 18446744073709551616 ran seed 2^64 - 1, 010 was 8
   // (diagnose --balls 010 too).
-  const fs::path scene =
-      write("flags.toml", "name = \"lat\"\n[grain]\nshape = \"lattice\"\n[packing]\nradius_min_mm = 0.2\n");
-  const fs::path study = write("flag_study.toml",
-                               "[study]\nname = \"s\"\nseeds = [1, 2]\n[parameter]\nname = \"p\"\n"
-                               "key = \"material.friction\"\nvalues = [0.5]\n[[series]]\nname = \"a\"\n"
-                               "scene = \"" +
-                                   scene.string() + "\"\n");
+  const fs::path scene = write("flags.toml", kLatticeScene);
+  const fs::path study = write_friction_study("flag_study.toml", "1, 2", "0.5", "a");
   CHECK(grainfrac("study " + study.string() + " --shard 0/2 --list").code == 0);
   for (const char* shard : {"0/2/3", "2/2", "0/0", "1/02", "0/ 2"}) {
     CAPTURE(shard);

@@ -141,6 +141,10 @@ TEST_CASE("measured data set: bad dataset.toml is rejected with file, line and k
   check_rejected(replaced(good, "poisson = 0.181", "poisson = 0.6"), kGoodCsv, {"'poisson'", "(-1, 0.5)"});
   check_rejected(replaced(good, "temperature_c = -40.0\n", ""), kGoodCsv,
                  {"dataset.toml:6", "missing required key 'temperature_c'"});
+  check_rejected(replaced(good, "temperature_c = -40.0", "temperature_c = 1e308"), kGoodCsv,
+                 {"dataset.toml:11", "'temperature_c'", "below 1000"});  // ran, exit 0, gain -5.5e18 %
+  check_rejected(replaced(good, "temperature_c = -40.0", "temperature_c = -273.15"), kGoodCsv,
+                 {"'temperature_c'", "above -273.15"});
   check_rejected(replaced(good, "kind = \"ucs\"", "kind = \"brazilian\""), kGoodCsv, {"'kind'", "\"ucs\""});
   check_rejected(replaced(good, "id = \"c1\"", "id = \"r1\""), kGoodCsv, {"unique"});
   check_rejected(replaced(good, "shape = \"cylinder\"", "shape = \"sphere\""), kGoodCsv,

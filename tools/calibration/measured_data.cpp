@@ -93,6 +93,7 @@ class StrictTable {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 // The largest value in MPa that stays finite in Pa (1e305 MPa would become inf Pa).
 constexpr double kMaxMpa = std::numeric_limits<double>::max() / 1e6;
+constexpr double kMaxTemperatureC = 1000.0;
 
 MeasuredSpecimen read_specimen(const StrictTable& t) {
   t.allow_only({"shape", "height_mm", "side_mm", "diameter_mm", "holes", "hole_diameter_mm"});
@@ -299,8 +300,11 @@ MeasuredDataset parse_measured_dataset(std::string_view text, const std::filesys
     if (t.kind != "ucs")
       fail(d.toml_file, t.line, named.where() + ": key 'kind': expected \"ucs\", got \"" + t.kind + "\"");
     t.platen_speed_m_s = *named.number("platen_speed_m_s", true, "a positive speed in m/s", 0.0, kInf, true);
-    t.temperature_c =
-        *named.number("temperature_c", true, "a temperature in C above -273.15", -273.15, kInf, true);
+    // Above absolute zero and below 1000 C: no propellant or polymer specimen is a solid near
+    // 1000 C, and an unbounded temperature (1e308 C was accepted) put the temperature law's
+    // reference, the tests' mean, out of the range the Arrhenius shift is defined on.
+    t.temperature_c = *named.number("temperature_c", true, "a temperature in C above -273.15 and below 1000",
+                                    -273.15, kMaxTemperatureC, true, true);
     t.role = named.text("role", false);
     if (named.has("role") && t.role != "calibrate" && t.role != "validate")
       fail(d.toml_file, t.line,

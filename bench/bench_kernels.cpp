@@ -72,7 +72,7 @@ void BM_PairKernel(benchmark::State& state) {
   size_t touching = 0;
   for (double f : w.contacts.normal_force) touching += f > 0.0;
   const auto saved = w.bonds;  // a bond that breaks would stop being timed: restore each batch
-  for (auto _ : state) {
+  for ([[maybe_unused]] auto _ : state) {
     gf::compute_pair_forces(w);
     if (!w.bonds_broken_this_step.empty()) {
       state.PauseTiming();
@@ -95,7 +95,7 @@ void BM_PairKernel(benchmark::State& state) {
 void BM_Gather(benchmark::State& state) {
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, state.range(0));
   gf::World& w = loaded_specimen();
-  for (auto _ : state) gf::gather_forces(w);
+  for ([[maybe_unused]] auto _ : state) gf::gather_forces(w);
   roofline_counters(state, static_cast<double>(w.store.entry.size()), kGatherFlops, kGatherBytes);
 }
 
@@ -103,7 +103,7 @@ void BM_Integrate(benchmark::State& state) {
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, state.range(0));
   gf::World& w = loaded_specimen();
   gf::World copy = w;  // integrating moves the balls: work on a copy
-  for (auto _ : state) gf::integrate(copy);
+  for ([[maybe_unused]] auto _ : state) gf::integrate(copy);
   roofline_counters(state, static_cast<double>(w.particles.size()), 60, 200);
 }
 
@@ -112,7 +112,7 @@ void BM_Integrate(benchmark::State& state) {
 void BM_BroadphaseRebuild(benchmark::State& state) {
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, state.range(0));
   gf::World& w = loaded_specimen();
-  for (auto _ : state) {
+  for ([[maybe_unused]] auto _ : state) {
     w.neighbours.valid = false;
     gf::update_neighbours(w);
   }
@@ -129,7 +129,7 @@ void BM_CandidatePairs(benchmark::State& state) {
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, state.range(0));
   gf::World& w = loaded_specimen();
   gf::PairList pairs;
-  for (auto _ : state)
+  for ([[maybe_unused]] auto _ : state)
     gf::find_candidate_pairs(w.particles.position, w.particles.radius, w.neighbours.skin, pairs);
   state.counters["ns/ball"] = benchmark::Counter(
       w.particles.size() * 1e-9, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
@@ -140,7 +140,7 @@ void BM_CandidatePairs(benchmark::State& state) {
 void BM_Triad(benchmark::State& state) {
   const size_t n = 4u << 20;
   std::vector<double> a(n, 0.0), b(n, 1.0), c(n, 2.0);
-  for (auto _ : state) {
+  for ([[maybe_unused]] auto _ : state) {
     for (size_t k = 0; k < n; ++k) a[k] = b[k] + 1.5 * c[k];
     benchmark::DoNotOptimize(a.data());
     benchmark::ClobberMemory();
@@ -158,7 +158,7 @@ void BM_PeakMulAdd(benchmark::State& state) {
   for (int k = 0; k < kChains; ++k) x[k] = 1.0 + k * 1e-3;
   const double m = 0.999999, a = 1e-7;
   const int64_t reps = 1 << 16;
-  for (auto _ : state) {
+  for ([[maybe_unused]] auto _ : state) {
     for (int64_t r = 0; r < reps; ++r)
       for (int k = 0; k < kChains; ++k) x[k] = x[k] * m + a;
     benchmark::DoNotOptimize(x);

@@ -45,7 +45,7 @@ TriangleMesh read_binary_stl(const std::filesystem::path& file, const std::strin
   for (uint32_t t = 0; t < n; ++t) {
     const char* rec = bytes.data() + 84 + 50 * static_cast<size_t>(t);
     std::array<uint32_t, 3> tri{};
-    for (int k = 0; k < 3; ++k) {
+    for (size_t k = 0; k < 3; ++k) {
       float xyz[3];
       std::memcpy(xyz, rec + 12 + 12 * k, 12);  // after the 12-byte facet normal
       const Vec3 v{xyz[0], xyz[1], xyz[2]};

@@ -34,7 +34,7 @@ double seconds_since(WallClock::time_point t) {
 Specimen build_with_progress(World& world, const SceneDescription& scene, bool progress) {
   std::optional<ProgressLine> line;
   std::string current;
-  const Specimen sp = build_specimen(world, scene, [&](const char* stage, double f) {
+  Specimen sp = build_specimen(world, scene, [&](const char* stage, double f) {
     if (!progress) return;
     if (current != stage) {
       if (line) line->finish();

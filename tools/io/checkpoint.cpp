@@ -201,14 +201,14 @@ CheckpointHeader parse_header(std::string_view bytes, const std::string& file, s
     const size_t end = bytes.find('\n', at);
     if (end == std::string_view::npos || bytes.substr(at, key.size() + 1) != key + " ")
       throw fail("damaged header (expected '" + key + "')");
-    const std::string value(bytes.substr(at + key.size() + 1, end - at - key.size() - 1));
+    std::string value(bytes.substr(at + key.size() + 1, end - at - key.size() - 1));
     at = end + 1;
     return value;
   };
   const auto block = [&](const std::string& key) {
     const size_t n = std::stoull(line(key));
     if (n > bytes.size() - at || bytes.substr(at + n, 1) != "\n") throw fail("damaged header (" + key + ")");
-    const std::string value(bytes.substr(at, n));
+    std::string value(bytes.substr(at, n));
     at += n + 1;
     return value;
   };

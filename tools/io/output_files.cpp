@@ -19,12 +19,12 @@ std::string first_non_finite(const nlohmann::json& j, const std::string& path) {
   if (j.is_number_float()) return std::isfinite(j.get<double>()) ? "" : (path.empty() ? "(document)" : path);
   if (j.is_object()) {
     for (const auto& [key, value] : j.items()) {
-      const std::string found = first_non_finite(value, path.empty() ? key : path + "." + key);
+      std::string found = first_non_finite(value, path.empty() ? key : path + "." + key);
       if (!found.empty()) return found;
     }
   } else if (j.is_array()) {
     for (size_t k = 0; k < j.size(); ++k) {
-      const std::string found = first_non_finite(j[k], path + "[" + std::to_string(k) + "]");
+      std::string found = first_non_finite(j[k], path + "[" + std::to_string(k) + "]");
       if (!found.empty()) return found;
     }
   }

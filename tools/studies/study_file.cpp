@@ -55,7 +55,7 @@ const toml::node& required(const toml::table& t, const std::string& file, const 
 std::string read_name(const toml::node& n, const std::string& file, const std::string& key) {
   const auto* s = n.as_string();
   if (!s) fail(at(file, n), key, "expected a string");
-  const std::string v = s->get();
+  std::string v = s->get();
   const bool letters = std::all_of(v.begin(), v.end(), [](char c) {
     return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.';
   });

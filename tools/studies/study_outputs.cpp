@@ -140,7 +140,7 @@ std::string csv_text(const std::string& s) {
 }
 
 fs::path write_cases_csv(const StudySpec& spec, const std::vector<CaseRow>& rows) {
-  const fs::path file = spec.out / "cases.csv";
+  fs::path file = spec.out / "cases.csv";
   std::ofstream f(file);
   f << "series," << spec.parameter.name
     << ",seed,done,peak_stress_MPa,strain_at_peak,young_modulus_MPa,poisson_ratio,"
@@ -159,7 +159,7 @@ fs::path write_cases_csv(const StudySpec& spec, const std::vector<CaseRow>& rows
 }
 
 fs::path write_series_csv(const StudySpec& spec, const std::vector<Point>& points) {
-  const fs::path file = spec.out / "series.csv";
+  fs::path file = spec.out / "series.csv";
   std::ofstream f(file);
   f << "series," << spec.parameter.name
     << ",n,peak_mean_MPa,peak_sd_MPa,peak_relative,peak_relative_sd,"
@@ -220,7 +220,7 @@ fs::path write_study_json(const StudySpec& spec, const std::vector<CaseRow>& row
                   {"tensile_fraction_mean", pt.tensile_fraction.mean},
                   {"mechanisms", pt.mechanisms}});
   j["series"] = ps;
-  const fs::path file = spec.out / "study.json";
+  fs::path file = spec.out / "study.json";
   std::ofstream(file) << j.dump(2) << '\n';
   return file;
 }
@@ -333,7 +333,7 @@ std::string reference_cell(const StudySeries& ser, double value) {
 // study.md: the table for a person, mechanism of every case.
 fs::path write_study_md(const StudySpec& spec, const std::vector<Point>& points, size_t cases, size_t done) {
   const StudyParameter& p = spec.parameter;
-  const fs::path file = spec.out / "study.md";
+  fs::path file = spec.out / "study.md";
   std::ofstream f(file);
   f << "# Study " << spec.name << "\n\nStudy file: `" << spec.source_file << "`. Parameter `" << p.name
     << "` sets `" << p.key << "` = " << study_value_text(p.scale) << " x value. Seeds:";

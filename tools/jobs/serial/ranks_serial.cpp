@@ -6,7 +6,8 @@ namespace gf {
 RankPlace rank_place() { return {}; }
 
 RankSession::RankSession(int&, char**&) {}
-RankSession::~RankSession() = default;
+// Not `= default`: the MPI build's destructor ends MPI, and the one declaration serves both.
+RankSession::~RankSession() {}
 
 std::string share_from_coordinator(std::string bytes) { return bytes; }
 

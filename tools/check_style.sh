@@ -1,17 +1,40 @@
 #!/usr/bin/env bash
 # Style gate of CI: every C++ file git tracks must be unchanged by clang-format (.clang-format),
-# and every file in tools/style_checked_files.txt must have no clang-tidy finding (.clang-tidy),
-# using the compile commands of the build folder given (default build/). clang-tidy runs on a
-# list, not the tree: it costs several seconds per file (30 s for the first 4 files, so about
-# half an hour of CPU for the 250), which CI cannot afford; clang-format takes seconds for all. Exit 1 naming each
-# file that fails.
+# and every .cpp file git tracks outside tests/ must have no clang-tidy finding (.clang-tidy), in
+# the file or in a project header it includes, with the compile commands of the build folder
+# given (default build/; a file that build does not compile, such as the serial ranks or a fuzz
+# target, gets the command of its nearest neighbour, as clang-tidy infers it). The files of
+# tools/style_checked_files.txt are checked too, with the clang static analyzer (clang-analyzer-*)
+# on: the analyzer doubles the cost of a file, and that file says what the tree would cost.
+# One clang-tidy per file, on $(nproc) jobs. Exit 1 naming each file that fails.
+#   --tests     tests/ too (about half as much CPU again; not run by CI)
+#   --analyzer  the analyzer on every file checked (about twice the CPU; not run by CI)
 set -euo pipefail
 cd "$(dirname "$0")/.."
+analyze_all=false
+with_tests=false
+while [[ "${1:-}" == --* ]]; do
+  case $1 in
+    --analyzer) analyze_all=true ;;
+    --tests) with_tests=true ;;
+    *) echo "check_style: unknown option $1 (expected --tests or --analyzer)" >&2; exit 2 ;;
+  esac
+  shift
+done
 build=${1:-build}
 mapfile -t formatted < <(git ls-files '*.cpp' '*.hpp' '*.h')
-mapfile -t files < <(grep -v '^#' tools/style_checked_files.txt | grep .)
-if ((${#formatted[@]} == 0)); then  # outside a git checkout the gate would check nothing
+mapfile -t analyzed < <(grep -v '^#' tools/style_checked_files.txt | grep .)
+if $with_tests; then
+  mapfile -t sources < <(git ls-files '*.cpp')
+else  # the listed files of tests/ are checked in any case
+  mapfile -t sources < <( (git ls-files '*.cpp' | grep -v '^tests/'; printf '%s\n' "${analyzed[@]}") | sort -u)
+fi
+if ((${#formatted[@]} == 0 || ${#sources[@]} == 0)); then  # outside a git checkout: nothing to check
   echo "check_style: git lists no C++ file" >&2
+  exit 1
+fi
+if [[ ! -f "$build/compile_commands.json" ]]; then
+  echo "check_style: $build/compile_commands.json is missing (configure the build first)" >&2
   exit 1
 fi
 status=0
@@ -21,20 +44,35 @@ for f in "${formatted[@]}"; do
     status=1
   fi
 done
-# Fuzz targets are compiled only in the fuzz build; tidy needs a compile command for each file.
-tidy=()
-for f in "${files[@]}"; do
-  if grep -q "\"file\": \"$PWD/$f\"" "$build/compile_commands.json"; then tidy+=("$f"); fi
+for f in "${analyzed[@]}"; do
+  if [[ ! -f "$f" ]]; then
+    echo "check_style: $f of tools/style_checked_files.txt does not exist" >&2
+    status=1
+  fi
 done
-if ((${#tidy[@]} == 0)); then  # a gate that checks nothing is not a pass
-  echo "check_style: none of the ${#files[@]} files has a compile command in $build" >&2
-  exit 1
-fi
-# The compile commands are GCC's (the release build): clang is told to skip the warning options
-# it does not know (-Wno-error=restrict of a -Werror build), which are no finding of the code.
-if ! clang-tidy-14 --quiet -p "$build" --extra-arg=-Wno-unknown-warning-option "${tidy[@]}" 2>/dev/null; then
-  echo "check_style: clang-tidy findings above (.clang-tidy)" >&2
-  status=1
-fi
-echo "check_style: ${#formatted[@]} files formatted, ${#tidy[@]} tidy-checked with $build"
+# One clang-tidy per file, output kept together. The compile commands are GCC's (the release
+# build): clang is told to skip the warning options it does not know (-Wno-error=restrict of a
+# -Werror build), which are no finding of the code. Headers: those under this folder only.
+tidy_file() {  # tidy_file CHECKS FILE: prints the findings of FILE, fails if it has any
+  local out
+  if ! out=$(clang-tidy-14 --quiet -p "$build" --header-filter="^$PWD/" \
+    --extra-arg=-Wno-unknown-warning-option --checks="$1" "$2" 2>/dev/null); then
+    printf '%s\n' "$out"
+    echo "check_style: clang-tidy findings in $2 (checks: .clang-tidy $1)" >&2
+    return 1
+  fi
+}
+export -f tidy_file
+export build
+checks_of() {  # the check override of a file: the analyzer off unless the file is listed
+  if $analyze_all || printf '%s\n' "${analyzed[@]}" | grep -qxF "$1"; then
+    echo ""  # no override: .clang-tidy's own set, the analyzer included
+  else
+    echo "-clang-analyzer-*"
+  fi
+}
+for f in "${sources[@]}"; do printf '%s\0%s\0' "$(checks_of "$f")" "$f"; done |
+  xargs -0 -n 2 -P "$(nproc)" bash -c 'tidy_file "$1" "$2"' _ || status=1
+echo "check_style: ${#formatted[@]} files formatted, ${#sources[@]} tidy-checked with $build" \
+  "(${#analyzed[@]} with the analyzer$($analyze_all && echo ", --analyzer: all"))"
 exit $status

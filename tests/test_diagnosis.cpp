@@ -190,6 +190,23 @@ TEST_CASE("the causes: identifiability from the conditions and scene keys checke
   CHECK_THROWS_AS(with_scene_keys(tiny_scene(), {{"extensions.no_such_law", "x", 1.0}}), SceneError);
 }
 
+TEST_CASE("the heterogeneity cause's variance parameter: the Weibull modulus of a factor variance",
+          "[unit][diagnosis]") {
+  // Var(w) = Gamma(1 + 2/m) / Gamma(1 + 1/m)^2 - 1 for the mean-1 Weibull factor; the inversion
+  // bisects to a relative width of 1e-12 in m, so 1e-9 leaves room for the gamma function's
+  // rounding.
+  for (double m : {1.5, 2.0, 4.0, 8.0, 50.0}) {
+    const double g1 = std::tgamma(1.0 + 1.0 / m);
+    CHECK(weibull_modulus_of_variance(std::tgamma(1.0 + 2.0 / m) / (g1 * g1) - 1.0) ==
+          Approx(m).epsilon(1e-9));
+  }
+  // a grid point's scene keys name that modulus (m = 8: variance 0.0220133...)
+  const SceneKeys keys = make_heterogeneity_cause()->scene_keys({0.022013327016718}, {}, {}, 3);
+  REQUIRE(keys.size() == 2);
+  CHECK(keys[0].value == Approx(8.0).epsilon(1e-9));
+  CHECK(make_heterogeneity_cause()->scene_keys({0.0}, {}, {}, 3).empty());
+}
+
 TEST_CASE("run cache: a stored run is found by its key text and another key misses", "[unit][diagnosis]") {
   const auto dir = gf::test::scratch_root() / "grainfrac_test_run_cache";
   std::filesystem::remove_all(dir);

@@ -96,6 +96,9 @@ std::unique_ptr<Cause> make_rate_cause();
 std::unique_ptr<Cause> make_temperature_cause();
 std::unique_ptr<Cause> make_platen_friction_cause();
 std::unique_ptr<Cause> make_heterogeneity_cause();
+// The Weibull modulus m whose mean-1 factor has the variance v (the heterogeneity cause's
+// parameter; cause_heterogeneity.cpp).
+double weibull_modulus_of_variance(double v);
 std::unique_ptr<Cause> make_seating_cause();
 
 }  // namespace gf::diagnosis

@@ -18,8 +18,8 @@ nlohmann::json params_json(const DiagnosisResult& r, const CandidateReport& c, b
                       {"strength_factor", number(sd ? f.strength_sd : f.strength)}};
   for (size_t k = 0; k < c.parameters.size() && k + 2 < v.size(); ++k)
     p[c.parameters[k].name] = number(v[k + 2]);
-  if (!sd && p.contains("inverse_weibull_modulus") && p["inverse_weibull_modulus"].get<double>() > 0.0)
-    p["weibull_modulus"] = 1.0 / p["inverse_weibull_modulus"].get<double>();
+  if (!sd && p.contains("strength_factor_variance") && p["strength_factor_variance"].get<double>() > 0.0)
+    p["weibull_modulus"] = weibull_modulus_of_variance(p["strength_factor_variance"].get<double>());
   return p;
 }
 

@@ -163,6 +163,30 @@ TEST_CASE("discrepancies: a trend beyond the noise is significant and noise alon
   CHECK(rate->threshold == Approx(0.01 * std::sqrt(2.5)).epsilon(1e-12));
 }
 
+TEST_CASE("discrepancies: tests at one strain rate up to rounding give no trend with the rate",
+          "[unit][diagnosis]") {
+  // A height series at one nominal rate 2v/H = 1 /s: the rates differ in their last bits only,
+  // one rate for the identifiability rules, so no trend may be taken against the rate (its log10
+  // is +-1e-16 and a slope against it is a division of noise by rounding).
+  std::vector<TestConditions> conditions;
+  std::vector<FeatureComparison> tests;
+  for (int k = 0; k < 5; ++k) {
+    TestConditions c;
+    c.id = "t" + std::to_string(k);
+    c.strain_rate = 2.0 * (0.5e-3 * (7.0 + k)) / ((7.0 + k) * 1e-3);
+    c.strain_rate = k % 2 ? std::nextafter(c.strain_rate, 2.0) : c.strain_rate;
+    c.height_to_width = 0.7 + 0.3 * k;
+    conditions.push_back(c);
+    FeatureComparison f;
+    f.difference["peak_stress"] = 0.1 * k;
+    f.data_sd["peak_stress"] = f.seed_sd["peak_stress"] = 0.01;
+    tests.push_back(f);
+  }
+  const std::vector<Discrepancy> d = analyse_discrepancies(tests, conditions, 2);
+  for (const Discrepancy& x : d) CHECK(x.varies_with != "platen_speed_m_s");
+  CHECK(significant(d, "peak_stress", "height_to_width"));
+}
+
 TEST_CASE("the causes: identifiability from the conditions and scene keys checked by the parser",
           "[unit][diagnosis]") {
   DatasetConditions one;

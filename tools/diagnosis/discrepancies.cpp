@@ -11,20 +11,27 @@
 namespace gf::diagnosis {
 namespace {
 
+// A condition and the regressor its trends are taken against. Whether the tests vary the
+// condition is judged on the condition itself, as the identifiability rules judge it
+// (dataset_conditions): on its logarithm, tests at one rate whose 2v/H differ by rounding alone
+// (log10 of 1 /s is +-1e-16) counted as distinct under the relative rule and gave a "trend" of
+// -1.8e14 per decade over a range of 4e-16 decades.
 struct Condition {
   const char* key;        // varies_with
   const char* regressor;  // in words
-  std::function<double(const TestConditions&)> value;
+  std::function<double(const TestConditions&)> measure;
+  bool logarithmic;   // regressor: log10 of the measure
   const char* rises;  // "rises with ..."
+  double value(const TestConditions& c) const { return logarithmic ? std::log10(measure(c)) : measure(c); }
 };
 
 const std::vector<Condition>& condition_list() {
   static const std::vector<Condition> list = {
       {"platen_speed_m_s", "log10 of the nominal strain rate 2v/H (1/s)",
-       [](const TestConditions& c) { return std::log10(c.strain_rate); }, "the loading rate"},
-      {"temperature_c", "temperature (C)", [](const TestConditions& c) { return c.temperature_c; },
+       [](const TestConditions& c) { return c.strain_rate; }, true, "the loading rate"},
+      {"temperature_c", "temperature (C)", [](const TestConditions& c) { return c.temperature_c; }, false,
        "temperature"},
-      {"height_to_width", "height / width", [](const TestConditions& c) { return c.height_to_width; },
+      {"height_to_width", "height / width", [](const TestConditions& c) { return c.height_to_width; }, false,
        "the height/width ratio"}};
   return list;
 }
@@ -129,9 +136,12 @@ std::vector<Discrepancy> analyse_discrepancies(const std::vector<FeatureComparis
       out.push_back(d);
     }
     for (const Condition& c : condition_list()) {
-      std::vector<double> x;
-      for (size_t t : which) x.push_back(c.value(conditions[t]));
-      if (distinct_values(x) < 2) continue;
+      std::vector<double> x, measured;
+      for (size_t t : which) {
+        x.push_back(c.value(conditions[t]));
+        measured.push_back(c.measure(conditions[t]));
+      }
+      if (distinct_values(measured) < 2) continue;
       Discrepancy d = base;
       d.varies_with = c.key;
       d.regressor = c.regressor;

@@ -13,10 +13,11 @@
 //          baseline the mean of K;
 //   floor = sqrt(noise^2 + seed^2 / K): the error of the baseline mean and of the measurement,
 //          what remains when the data's own specimen-to-specimen scatter shows in the residuals.
-// Trends: for each condition that takes >= 2 distinct values (log10 nominal strain rate,
-// temperature, height/width), the least-squares slope of the differences against it, with the
-// standard error from the residual scatter or from the floor, whichever is larger (two tests
-// cannot make a trend out of nothing). Significant when |slope| > 2 standard errors and the
+// Trends: for each condition that takes >= 2 distinct values as the identifiability rules
+// count them (nominal strain rate, temperature, height/width), the least-squares slope of the
+// differences against it (against log10 of the rate), with the standard error from the
+// residual scatter or from the floor, whichever is larger (two tests cannot make a trend out
+// of nothing). Significant when |slope| > 2 standard errors and the
 // change over the data's range, |slope| x range, exceeds the threshold. Condition-free
 // features (toe, curvature, crack_onset): the mean difference, significant when |mean| > 2
 // standard errors (same rule) and > the threshold.

@@ -3,10 +3,15 @@
 // and strengthens short specimens more than tall ones. A shape cause: simulated at mu_w = 0
 // (the baseline), 0.1 and 0.3 for every specimen geometry, interpolated between. The peak
 // saturates early (measured, 1500-ball specimens of H/W 0.44-1.76: mu_w = 0.2 lifts it by
-// 5-24 %, 0.5 by no more), so 0.3 stands for any larger friction. Identifiable
-// with >= 2 distinct height/width ratios; signature: the peak discrepancy falls significantly
-// with height/width (the data are stronger than the frictionless baseline where the specimen
-// is short), the only sign friction can produce.
+// 5-24 %, 0.5 by no more), so 0.3 stands for any larger friction (300-ball cylinders of
+// D = 10.37 mm, H/D 0.75-2, two packings each: mu_w = 1 moves the peak by -3.1 to +0.5 % from
+// 0.3, mu_w = 10 the seed mean by +3.7 % at H/D 0.75 and -1.6 % at 2; measured 2026-12-18).
+// Over H/D 0.75-2 it lifts every height by about the same fraction (600 balls: +16 to +18 % at
+// four of five heights), which the strength factor absorbs: a W/H trend beyond that is not
+// this cause's (README, status). Identifiable with >= 2 distinct height/width ratios;
+// signature: the peak discrepancy falls significantly with height/width (the data are
+// stronger than the frictionless baseline where the specimen is short), the only sign
+// friction can produce.
 #include "tools/diagnosis/cause.hpp"
 
 namespace gf::diagnosis {

@@ -7,7 +7,9 @@
 // angle and moment factor are one per material: the laws read them there, the stiffnesses
 // through bond_stiffness() (kernels/parallel_bond.hpp). A bond keeps its row after breaking
 // (state Tensile/Shear) so that bond indices stay valid for the life of a run; the bonds that
-// broke in a step are listed in World::bonds_broken_this_step, not in a column.
+// broke in a step are listed in World::bonds_broken_this_step, not in a column. The normal
+// history is a sparse column: only the bonds that have no linear contact row keep their own
+// (kernels/bond_normal.hpp); the others keep it in their row.
 #pragma once
 #include <cstdint>
 #include <vector>
@@ -33,7 +35,8 @@ struct BondTable {
   std::vector<Vec3> shear_force;            // (n) F_bar_s on body 2, N
   std::vector<double> twist_moment;         // (n) M_bar_t along the normal, N m
   std::vector<Vec3> bend_moment;            // (n) M_bar_b (perpendicular to the normal), N m
-  std::vector<Vec3> normal;                 // (n) last normal (history, for rotation)
+  SparseColumn<Vec3> normal;                // (some) last normal (history, for rotation) of the
+                                            //     intact bonds without a linear contact row
 
   size_t size() const { return i.size(); }
   // Every column, in row-value order (ecs/columns.hpp derives the row operations from it).

@@ -35,6 +35,19 @@ struct ContactTable {
 };
 static_assert(only_columns<ContactTable>, "every ContactTable member is listed in columns()");
 
+// First row whose key (i, j) is not below (a, b); the rows are sorted by (i, j).
+inline size_t lower_bound_pair(const ContactTable& C, uint32_t a, uint32_t b) {
+  size_t lo = 0, hi = C.size();
+  while (lo < hi) {
+    const size_t mid = lo + (hi - lo) / 2;
+    if (C.i[mid] < a || (C.i[mid] == a && C.j[mid] < b))
+      lo = mid + 1;
+    else
+      hi = mid;
+  }
+  return lo;
+}
+
 // The Coulomb coefficient mu of ball-ball row c: the contact material M's for a linear row, its
 // joint plane's (J) for a smooth joint.
 inline double contact_friction(const ContactTable& C, const ContactMaterial& M, const JointPlaneTable& J,

@@ -74,7 +74,7 @@ void World::permute(std::span<const uint32_t> order) {
   keep = remap_pairs(bonds.i, bonds.j, map, false, [&](size_t r) {
     bonds.shear_force[r] = -bonds.shear_force[r];
     bonds.bend_moment[r] = -bonds.bend_moment[r];
-    bonds.normal[r] = -bonds.normal[r];
+    if (Vec3* n = bonds.normal.find(r)) *n = -*n;
   });
   gather_rows(bonds, keep);
 

@@ -4,6 +4,7 @@
 // its force and moments are zeroed (eq. 2.5). With a rate law the strength is the bond's at the
 // rate of the step it broke in, from the frame the pair kernel used (the same balls' positions,
 // velocities and spins: the same bits).
+#include "kernels/bond_normal.hpp"
 #include "kernels/bond_update.hpp"
 #include "kernels/systems.hpp"
 
@@ -25,7 +26,7 @@ void record_cracks(World& world) {
     rec.bond = static_cast<uint32_t>(b);
     rec.id1 = P.id[p1];
     rec.id2 = P.id[p2];
-    const Vec3 n = B.normal[b];
+    const Vec3 n = bond_normal(world.contacts, B, b);
     const double dist = norm(P.position[p2] - P.position[p1]);
     const double gap = dist - (P.radius[p1] + P.radius[p2]);
     rec.position = P.position[p1] + (P.radius[p1] + 0.5 * gap) * n;

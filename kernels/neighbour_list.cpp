@@ -28,19 +28,6 @@ double default_skin(const World& world) {
   return 0.2 * *std::min_element(r.begin(), r.end());
 }
 
-// First row of `old` whose key (i, j) is not below (a, b); the rows are sorted by (i, j).
-size_t lower_bound_pair(const ContactTable& old, uint32_t a, uint32_t b) {
-  size_t lo = 0, hi = old.size();
-  while (lo < hi) {
-    const size_t mid = lo + (hi - lo) / 2;
-    if (old.i[mid] < a || (old.i[mid] == a && old.j[mid] < b))
-      lo = mid + 1;
-    else
-      hi = mid;
-  }
-  return lo;
-}
-
 // New rows for the candidate pairs; a pair already in the old table keeps its row's history.
 // Parallel over blocks of rows: each block finds its start in the old table by binary search,
 // then merges linearly; every row is written by one task only.
@@ -152,34 +139,44 @@ std::vector<uint32_t> shared_rows(const ContactTable& C, const BondTable& B) {
   return row;
 }
 
-// Before the old contact rows go: the normal history a bond keeps in its row
-// (kernels/bond_normal.hpp) is copied into the bond's own column.
-void move_bond_normals_out_of_rows(World& world) {
+// Before the old contact rows go: every intact bond's normal history, out of its row or its own
+// entry (kernels/bond_normal.hpp); the other bonds have none (zero here).
+std::vector<Vec3> bond_normal_history(const World& world) {
   const auto& C = world.contacts;
-  auto& B = world.bonds;
+  const auto& B = world.bonds;
   const std::vector<uint32_t> row = shared_rows(C, B);
-  for (size_t b = 0; b < B.size(); ++b)
-    if (row[b] != kNoBond && normal_in_row(C, B, row[b], static_cast<uint32_t>(b)))
-      B.normal[b] = C.normal[row[b]];
+  std::vector<Vec3> history(B.size());
+  for (size_t b = 0; b < B.size(); ++b) {
+    if (B.state[b] != BondState::Intact) continue;
+    const bool in_row = row[b] != kNoBond && normal_in_row(C, B, row[b], static_cast<uint32_t>(b));
+    history[b] = in_row ? C.normal[row[b]] : own_normal(B, b);
+  }
+  return history;
 }
 
 // The bonds that share the new rows (NeighbourState::contact_bond); the others are lone bonds,
-// each with its own slot. Then a shared row takes its bond's normal history.
-void pair_bonds_with_contacts(World& world) {
+// each with its own slot. Then every intact bond's normal history goes to its new place: a
+// shared linear row, or the bond's own entry (the new entries replace the old ones).
+void pair_bonds_with_contacts(World& world, const std::vector<Vec3>& history) {
   auto& C = world.contacts;
-  const auto& B = world.bonds;
+  auto& B = world.bonds;
   auto& N = world.neighbours;
   const std::vector<uint32_t> row = shared_rows(C, B);
   N.contact_bond.assign(C.size(), kNoBond);
   N.lone_bonds.clear();
+  SparseColumn<Vec3> own;
   for (size_t b = 0; b < B.size(); ++b) {
-    if (row[b] == kNoBond) {
+    if (row[b] == kNoBond)
       N.lone_bonds.push_back(static_cast<uint32_t>(b));
-      continue;
-    }
-    N.contact_bond[row[b]] = static_cast<uint32_t>(b);
-    if (normal_in_row(C, B, row[b], static_cast<uint32_t>(b))) C.normal[row[b]] = B.normal[b];
+    else
+      N.contact_bond[row[b]] = static_cast<uint32_t>(b);
+    if (B.state[b] != BondState::Intact) continue;
+    if (row[b] != kNoBond && normal_in_row(C, B, row[b], static_cast<uint32_t>(b)))
+      C.normal[row[b]] = history[b];
+    else
+      own.append(b, history[b]);
   }
+  B.normal = std::move(own);
 }
 
 // Slots [pairs | lone bonds | wall contacts]; CSR rows list each particle's slots in ascending order.
@@ -267,10 +264,10 @@ bool update_neighbours(World& world) {
   }
   PairList pairs;
   find_candidate_pairs(world.particles.position, world.particles.radius, N.skin, pairs);
-  move_bond_normals_out_of_rows(world);
+  const std::vector<Vec3> bond_normals = bond_normal_history(world);
   merge_ball_contacts(world, pairs);
   merge_wall_contacts(world, N.skin);
-  pair_bonds_with_contacts(world);
+  pair_bonds_with_contacts(world, bond_normals);
   layout_force_store(world);
   N.position_at_build = world.particles.position;
   N.wall_point_at_build = world.walls.point;

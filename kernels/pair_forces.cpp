@@ -12,6 +12,7 @@
 
 #include <tbb/parallel_for.h>
 
+#include "kernels/bond_normal.hpp"
 #include "kernels/pair_lanes.hpp"
 #include "kernels/pair_row.hpp"
 #include "kernels/systems.hpp"
@@ -36,7 +37,7 @@ void lone_bond_forces(World& world, size_t k0, size_t k1) {
     PairFrame f = pair_geometry(P, a, b);
     pair_motion(P, a, b, world.clock.dt, f);
     Vec3 F, M;
-    add_bond<Rated>(world, bond, f, B.normal[bond], true, a, b, F, M);
+    add_bond<Rated>(world, bond, f, own_normal(B, bond), true, a, b, F, M);
     write_slot(S, slot, f, F, M);
   }
 }

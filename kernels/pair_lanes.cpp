@@ -151,8 +151,8 @@ HWY_INLINE uint32_t bonds(World& world, const Block& k, const PairFrame<R>& f, c
     for (size_t l = 0; l < kWidth; ++l) {
       if (!broke.v[l]) continue;
       const size_t b = k.bond.r[l];
+      // it broke with its row's normal of this step (kernels/bond_normal.hpp)
       B.state[b] = s.failure.tensile.v[l] ? BondState::Tensile : BondState::Shear;
-      B.normal[b] = Vec3{f.normal.x.v[l], f.normal.y.v[l], f.normal.z.v[l]};  // it broke with
       broke_lanes |= 1u << l;
     }
   }

@@ -33,11 +33,12 @@ inline void write_inactive_linear(ContactTable& C, size_t c, const Vec3& n) {
 
 // Intact bond row b of pair frame f (pair_motion done), whose normal of the last step is n_old:
 // adds its force and moment on body 2 to F and M, or, if it breaks now, sets its state, lists it
-// (note_broken_bond) and adds nothing. Its own normal column gets the new normal if own_normal is
-// set (kernels/bond_normal.hpp) and when it breaks (the crack catalogue reads it).
+// (note_broken_bond) and adds nothing. Its own normal entry gets the new normal if keeps_own is
+// set (kernels/bond_normal.hpp); else its row's normal is this step's, which is also the normal
+// it broke with if it breaks (the crack catalogue reads it).
 template <bool Rated>
 [[gnu::always_inline]] inline void add_bond(World& world, size_t b, const PairFrame<double>& f,
-                                            const Vec3& n_old, bool own_normal, uint32_t p1, uint32_t p2,
+                                            const Vec3& n_old, bool keeps_own, uint32_t p1, uint32_t p2,
                                             Vec3& F, Vec3& M) {
   auto& B = world.bonds;
   const BondMaterial& material = world.materials.bond;
@@ -47,7 +48,7 @@ template <bool Rated>
   write_history(B, b, s);
   const BondState mode = failure_mode(s.failure);
   const bool broke = mode != BondState::Intact;
-  if (own_normal || broke) B.normal[b] = f.normal;
+  if (keeps_own) own_normal(B, b) = f.normal;
   if (broke) {
     B.state[b] = mode;
     note_broken_bond(world, b);
@@ -85,8 +86,8 @@ template <bool Rated>
   Vec3 F, M;
   if (touching) F = apply_contact_law(C, c, f, world.materials.contact, world.joints);
   if (bonded)
-    add_bond<Rated>(world, bond, f, normal_shared ? row_normal_old : B.normal[bond], !normal_shared, a, b, F,
-                    M);
+    add_bond<Rated>(world, bond, f, normal_shared ? row_normal_old : own_normal(B, bond), !normal_shared, a,
+                    b, F, M);
   write_slot(S, S.pair_begin + c, f, F, M);
 }
 

@@ -39,11 +39,11 @@ size_t install_bonds(World& world, const BondMaterial& M, double gap_tolerance) 
       tensile *= w.tensile;
       cohesion *= w.cohesion;
     }
-    // i, j, state, radius; the strengths; rest length; stress-free F_n, F_s, M_t, M_b; normal
-    // (ecs/bonds.hpp column order)
+    // i, j, state, radius; the strengths; rest length; stress-free F_n, F_s, M_t, M_b; normal, its
+    // own until the neighbour list gives it to the bond's row (ecs/bonds.hpp column order)
     const auto own_value = [own](double v) { return own ? std::optional(v) : std::nullopt; };
     append_row(B, a, b, BondState::Intact, g.radius, own_value(tensile), own_value(cohesion), dist, 0.0,
-               Vec3{}, 0.0, Vec3{}, (1.0 / dist) * d);
+               Vec3{}, 0.0, Vec3{}, std::optional((1.0 / dist) * d));
     ++added;
   }
   // The columns grew by doubling; give back the unused capacity (up to half of each column).

@@ -16,14 +16,7 @@ namespace {
 
 // Contact row of the pair (a, b), a < b, in the (i, j)-sorted contact table, or -1.
 int64_t find_contact_row(const ContactTable& C, uint32_t a, uint32_t b) {
-  size_t lo = 0, hi = C.size();
-  while (lo < hi) {
-    const size_t mid = (lo + hi) / 2;
-    if (C.i[mid] < a || (C.i[mid] == a && C.j[mid] < b))
-      lo = mid + 1;
-    else
-      hi = mid;
-  }
+  const size_t lo = lower_bound_pair(C, a, b);
   return lo < C.size() && C.i[lo] == a && C.j[lo] == b ? static_cast<int64_t>(lo) : -1;
 }
 
@@ -49,10 +42,8 @@ void install_flaw(World& world, size_t jp, size_t b) {
   const auto& P = world.particles;
   const uint32_t p1 = B.i[b], p2 = B.j[b];
   const int64_t row = find_contact_row(world.contacts, p1, p2);
-  const bool shared = row >= 0 && world.neighbours.contact_bond[row] == b &&
-                      normal_in_row(world.contacts, B, static_cast<size_t>(row), static_cast<uint32_t>(b));
-  const Vec3 n = shared ? world.contacts.normal[row] : B.normal[b];  // kernels/bond_normal.hpp
-  Vec3 force = B.normal_force[b] * n + B.shear_force[b];             // bond force on body 2
+  const Vec3 n = bond_normal(world.contacts, B, static_cast<uint32_t>(b));  // kernels/bond_normal.hpp
+  Vec3 force = B.normal_force[b] * n + B.shear_force[b];                    // bond force on body 2
   if (row >= 0 && world.contacts.law[row] == ContactLaw::Linear)
     force += world.contacts.normal_force[row] * world.contacts.normal[row] + world.contacts.shear_force[row];
   B.state[b] = BondState::None;  // a pre-existing defect: never bonded, no crack recorded
@@ -119,8 +110,14 @@ JointActivation activate_joint(World& world, size_t jp, double ratio, uint64_t s
   for (size_t c = 0; c < C.size(); ++c) {
     if (C.law[c] != ContactLaw::Linear) continue;
     if (!segment_crosses_joint(J, jp, P.position[C.i[c]], P.position[C.j[c]])) continue;
+    const Vec3 row_normal = C.normal[c];
     assign_joint_law(world, c);
-    if (C.law[c] == ContactLaw::SmoothJoint) ++out.unbonded_rows;
+    if (C.law[c] != ContactLaw::SmoothJoint) continue;
+    ++out.unbonded_rows;
+    // An intact bond of a defect zone's plane that crosses it outside the zone stays on its row:
+    // its normal history leaves the row, which takes the joint's (kernels/bond_normal.hpp).
+    const uint32_t bond = world.neighbours.contact_bond[c];
+    if (bond != kNoBond && B.state[bond] == BondState::Intact) B.normal.set(bond, row_normal);
   }
   world.neighbours.valid = false;  // stiffness changed: re-estimate dt at the next step
   return out;

@@ -101,10 +101,10 @@ inline bool same_pair_outputs(const World& a, const World& b) {
   return same_bits(C.shear_force, D.shear_force) && same_bits(C.normal, D.normal) &&
          same_bits(C.normal_force, D.normal_force) && same_bits(B.normal_force, E.normal_force) &&
          same_bits(B.shear_force, E.shear_force) && same_bits(B.twist_moment, E.twist_moment) &&
-         same_bits(B.bend_moment, E.bend_moment) && same_bits(B.normal, E.normal) &&
-         same_bits(B.state, E.state) && a.bonds_broken_this_step == b.bonds_broken_this_step &&
-         same_bits(a.store.force, b.store.force) && same_bits(a.store.torque1, b.store.torque1) &&
-         same_bits(a.store.torque2, b.store.torque2);
+         same_bits(B.bend_moment, E.bend_moment) && same_bits(B.normal.rows, E.normal.rows) &&
+         same_bits(B.normal.values, E.normal.values) && same_bits(B.state, E.state) &&
+         a.bonds_broken_this_step == b.bonds_broken_this_step && same_bits(a.store.force, b.store.force) &&
+         same_bits(a.store.torque1, b.store.torque1) && same_bits(a.store.torque2, b.store.torque2);
 }
 
 // The blocks of each target against the scalar rows over `steps` steps of w: at every step the

@@ -1,8 +1,8 @@
 // test_columns.cpp: the row operations derived from each table's column list (ecs/columns.hpp):
 // append, set, copy and gather move whole rows; an optional column stays absent or holds one
-// value per row; every table keeps one value per row in every column through building, stepping,
-// breaking, permuting, removing and flaw activation; the byte count follows the capacity of every
-// column.
+// value per row; a sparse column's values move with their rows; every table keeps one value per
+// row in every column through building, stepping, breaking, permuting, removing and flaw
+// activation; the byte count follows the capacity of every column.
 #include <catch2/catch.hpp>
 #include <optional>
 
@@ -19,6 +19,22 @@ bool all_lengths_agree(const World& w) {
   return lengths_agree(w.particles) && lengths_agree(w.contacts) && lengths_agree(w.wall_contacts) &&
          lengths_agree(w.bonds) && lengths_agree(w.walls) && lengths_agree(w.joints) &&
          lengths_agree(w.store);
+}
+
+// Whether, of the intact bonds, exactly those without a linear contact row keep their own normal
+// (kernels/bond_normal.hpp; a bond broken since the last build may keep the one it broke with).
+bool own_normals_where_no_linear_row(const World& w) {
+  const auto& B = w.bonds;
+  std::vector<uint8_t> on_linear_row(B.size(), 0);
+  for (size_t c = 0; c < w.contacts.size(); ++c) {
+    const uint32_t b = w.neighbours.contact_bond[c];
+    if (b != kNoBond && w.contacts.law[c] == ContactLaw::Linear) on_linear_row[b] = 1;
+  }
+  bool right = true;
+  for (size_t b = 0; b < B.size(); ++b)
+    if (B.state[b] == BondState::Intact)
+      right = right && (on_linear_row[b] == 0) == (B.normal.find(b) != nullptr);
+  return right;
 }
 
 }  // namespace
@@ -58,11 +74,11 @@ TEST_CASE("an optional column is absent or holds one value per row", "[unit][ecs
   BondTable absent, own;
   for (uint32_t k = 0; k < 3; ++k) {
     const double d = 1.0 * k;
-    // i, j, state, radius, the strengths, rest length, F_n, F_s, M_t, M_b, normal
+    // i, j, state, radius, the strengths, rest length, F_n, F_s, M_t, M_b, normal (none of its own)
     append_row(absent, k, k + 1, BondState::Intact, d, std::optional<double>{}, std::optional<double>{}, d, d,
-               Vec3{}, d, Vec3{}, Vec3{});
+               Vec3{}, d, Vec3{}, std::optional<Vec3>{});
     append_row(own, k, k + 1, BondState::Intact, d, std::optional(10.0 * k), std::optional(20.0 * k), d, d,
-               Vec3{}, d, Vec3{}, Vec3{});
+               Vec3{}, d, Vec3{}, std::optional<Vec3>{});
   }
   REQUIRE(lengths_agree(absent));
   REQUIRE(lengths_agree(own));
@@ -94,6 +110,45 @@ TEST_CASE("an optional column is absent or holds one value per row", "[unit][ecs
   CHECK_FALSE(lengths_agree(own));
 }
 
+TEST_CASE("a sparse column's values move with their rows", "[unit][ecs]") {
+  // The bonds' own normals are a sparse column (ecs/bonds.hpp): rows 1 and 3 of 4 have one.
+  BondTable t;
+  for (uint32_t k = 0; k < 4; ++k) {
+    const double d = 1.0 * k;
+    const std::optional<Vec3> normal = k % 2 ? std::optional(Vec3{d, 0, 0}) : std::nullopt;
+    append_row(t, k, k + 1, BondState::Intact, d, std::optional<double>{}, std::optional<double>{}, d, d,
+               Vec3{}, d, Vec3{}, normal);
+  }
+  REQUIRE(lengths_agree(t));
+  REQUIRE(t.normal.entries() == 2);
+  CHECK(t.normal.find(0) == nullptr);
+  CHECK(t.normal.find(3)->x == 3.0);
+  const std::vector<uint32_t> rows = {3, 2, 1};  // drop row 0, reverse the others
+  gather_rows(t, rows);
+  REQUIRE(lengths_agree(t));
+  CHECK(t.normal.rows == std::vector<uint32_t>{0, 2});
+  CHECK(t.normal.find(0)->x == 3.0);
+  CHECK(t.normal.find(2)->x == 1.0);
+  CHECK(t.normal.find(1) == nullptr);
+  BondTable other = t;
+  copy_row(other, 1, t, 0);  // the other columns only: the caller carries a sparse column's entries
+  CHECK(other.radius[1] == 3.0);
+  CHECK(other.normal.rows == std::vector<uint32_t>{0, 2});
+  set_row(other, 1, uint32_t{0}, uint32_t{1}, BondState::Intact, 0.0, std::optional<double>{},
+          std::optional<double>{}, 0.0, 0.0, Vec3{}, 0.0, Vec3{}, std::optional(Vec3{0, 1, 0}));
+  set_row(other, 2, uint32_t{0}, uint32_t{1}, BondState::Intact, 0.0, std::optional<double>{},
+          std::optional<double>{}, 0.0, 0.0, Vec3{}, 0.0, Vec3{}, std::optional<Vec3>{});
+  CHECK(other.normal.rows == std::vector<uint32_t>{0, 1});
+  CHECK(other.normal.find(1)->y == 1.0);
+  resize_rows(other, 1);  // the value of the row cut goes with it
+  CHECK(lengths_agree(other));
+  CHECK(other.normal.rows == std::vector<uint32_t>{0});
+  shrink_rows_to_fit(other);
+  CHECK(column_bytes(other) == row_bytes<BondTable>() + sizeof(uint32_t) + sizeof(Vec3));
+  other.normal.rows[0] = 5;  // an entry beyond the rows
+  CHECK_FALSE(lengths_agree(other));
+}
+
 TEST_CASE("lengths_agree finds a column of another length", "[unit][ecs]") {
   ParticleTable p;
   resize_rows(p, 4);
@@ -107,6 +162,7 @@ TEST_CASE("every table keeps one value per row in every column", "[unit][ecs]") 
   REQUIRE(all_lengths_agree(w));
   test::run_steps(w, 300);  // contacts form and bonds break: rebuilds merge both tables
   CHECK(all_lengths_agree(w));
+  CHECK(own_normals_where_no_linear_row(w));
   std::vector<uint32_t> order(w.particles.size());
   for (uint32_t r = 0; r < order.size(); ++r) order[r] = static_cast<uint32_t>(order.size() - 1 - r);
   w.permute(order);
@@ -129,6 +185,7 @@ TEST_CASE("every table keeps one value per row in every column", "[unit][ecs]") 
   install_joint_planes(box, {s, s});  // two planes: the face and kept-bond lists grow with them
   CHECK(box.joints.size() == 2);
   CHECK(all_lengths_agree(box));
+  CHECK(own_normals_where_no_linear_row(box));
 }
 
 TEST_CASE("column_bytes counts the capacity of every column", "[unit][ecs]") {

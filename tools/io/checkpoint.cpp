@@ -19,7 +19,8 @@ namespace fs = std::filesystem;
 constexpr char kMagic[] = "grainfrac checkpoint\n";
 
 // Appends the bytes of each value: trivially copyable values as they are in memory, strings and
-// vectors as a 64-bit count and their elements, tables as their column count and columns.
+// vectors as a 64-bit count and their elements, a sparse column as its rows and values, tables as
+// their column count and columns.
 struct Out {
   std::string bytes;
   template <class T>
@@ -36,6 +37,11 @@ struct Out {
       bytes.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
     else
       for (const T& x : v) (*this)(x);
+  }
+  template <class T>
+  void operator()(const SparseColumn<T>& s) {
+    (*this)(s.rows);
+    (*this)(s.values);
   }
   template <class Table>
   void table(const Table& t) {
@@ -83,6 +89,11 @@ struct In {
       for (T& x : v) (*this)(x);
     }
   }
+  template <class T>
+  void operator()(SparseColumn<T>& s) {
+    (*this)(s.rows);
+    (*this)(s.values);
+  }
   template <class Table>
   void table(Table& t) {
     uint64_t columns = 0;
@@ -91,6 +102,7 @@ struct In {
       throw CheckpointError(file + ": a table of " + std::to_string(columns) +
                             " columns, this grainfrac's has " + std::to_string(column_count<Table>));
     for_each_column(t, *this);
+    if (!lengths_agree(t)) throw CheckpointError(file + ": damaged (a table's columns do not agree)");
   }
 };
 

@@ -368,14 +368,25 @@ size_t column_bytes(const Table& t) {
   return total;
 }
 
-// Bytes one row takes in the columns (the sum of the column value sizes; no capacity slack),
-// optional columns absent, sparse columns without a value for it (sparse_entry_bytes).
+// Which columns row_bytes() counts: those every row has (Plain: optional columns absent, no
+// sparse entry for the row), or every column a row may hold a value in (Largest: optional
+// columns present, a sparse column's entry for the row, its row index and value).
+enum class RowColumns { Plain, Largest };
+
+// Bytes one row takes in the columns (the sum of the column value sizes; no capacity slack).
 template <class Table>
-size_t row_bytes() {
+size_t row_bytes(RowColumns which = RowColumns::Plain) {
+  const bool largest = which == RowColumns::Largest;
   size_t total = 0;
   Table t;
   for_each_column(t, [&]<class C>(const C&) {
-    if constexpr (!is_optional_column<C> && !is_sparse_column<C>) total += sizeof(typename C::value_type);
+    const size_t value = sizeof(typename C::value_type);
+    if constexpr (is_sparse_column<C>)
+      total += largest ? sizeof(uint32_t) + value : 0;
+    else if constexpr (is_optional_column<C>)
+      total += largest ? value : 0;
+    else
+      total += value;
   });
   return total;
 }

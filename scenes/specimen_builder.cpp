@@ -68,18 +68,25 @@ PackingSpec packing_of(const SceneDescription& scene, const Materials& materials
 constexpr double kBondsPerBall = 6.0, kContactsPerBall = 7.0, kWallContactsPerBall = 1.0;
 constexpr double kSlotsPerBall = kContactsPerBall + kWallContactsPerBall;  // + lone bonds (few)
 constexpr double kCracksPerBall = 1.0;  // 0.37 at the paper grain's 80 % post-peak stop
-// Growing vectors hold up to twice their rows for a while, and genesis keeps its packing world
-// beside the specimen while it hands the balls over: half as much again as the tables.
+// Every row is counted with every column it may hold a value in (RowColumns::Largest: the bonds'
+// own strength columns of scattered strengths, and an own normal for every bond, as each bond has
+// at installation). Growing vectors hold up to twice their rows for a while, and genesis keeps
+// its packing world beside the specimen while it hands the balls over: half as much again as the
+// tables.
 constexpr double kSlack = 1.5;
 constexpr double kProgramBytes = 64e6;  // code, libraries, TBB, output buffers
 
+template <class Table>
+double largest_row() {
+  return static_cast<double>(row_bytes<Table>(RowColumns::Largest));
+}
+
 double bytes_per_ball() {
-  const double particle =
-      static_cast<double>(row_bytes<ParticleTable>()) + sizeof(Vec3);  // + position at build
-  const double contact = static_cast<double>(row_bytes<ContactTable>()) + sizeof(uint32_t);  // + its bond row
-  const double slot = static_cast<double>(row_bytes<ForceStore>()) + 2.0 * sizeof(uint32_t);  // + CSR entries
-  const double tables = particle + kContactsPerBall * contact + kBondsPerBall * row_bytes<BondTable>() +
-                        kWallContactsPerBall * row_bytes<WallContactTable>() + kSlotsPerBall * slot +
+  const double particle = largest_row<ParticleTable>() + sizeof(Vec3);     // + position at build
+  const double contact = largest_row<ContactTable>() + sizeof(uint32_t);   // + its bond row
+  const double slot = largest_row<ForceStore>() + 2.0 * sizeof(uint32_t);  // + CSR entries
+  const double tables = particle + kContactsPerBall * contact + kBondsPerBall * largest_row<BondTable>() +
+                        kWallContactsPerBall * largest_row<WallContactTable>() + kSlotsPerBall * slot +
                         sizeof(uint32_t) /* CSR offset */ + kCracksPerBall * sizeof(CrackRecord);
   return kSlack * tables;
 }

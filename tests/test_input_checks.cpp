@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "ecs/columns.hpp"
 #include "scenes/exact_predicates.hpp"
 #include "scenes/mesh_level_set.hpp"
 #include "scenes/scene_file.hpp"
@@ -188,6 +189,33 @@ TEST_CASE("input: the size estimate bounds the tables of a built specimen", "[un
                                             gf::column_bytes(w.store));
   CAPTURE(z.balls, w.particles.size(), z.bytes_per_ball, tables / w.particles.size());
   CHECK(z.balls >= static_cast<double>(w.particles.size()));  // carving and floaters only remove
+  CHECK(tables / static_cast<double>(w.particles.size()) < z.bytes_per_ball);
+}
+
+TEST_CASE("input: the size estimate counts the bond columns of a run with scattered strengths",
+          "[unit][input]") {
+  // Before: the estimate's bond row left out the bonds' own strength columns (16 B per bond),
+  // which a run with scattered strengths allocates. It counts every column a bond may hold
+  // (RowColumns::Largest: the strengths and an own normal). A built specimen's bonds hold exactly
+  // that less the own normals of the bonds on a linear contact row (all but the few lone ones),
+  // 28 B each (a row index and a Vec3): per bond it lies within those 28 B below the estimate's.
+  const gf::SceneDescription s = gf::parse_scene_text(
+      kSmall + "[extensions.heterogeneity]\nweibull_modulus = 4\nseed = 3\n", "scattered.toml");
+  const gf::SpecimenSize z = gf::estimate_specimen_size(s);
+  gf::World w;
+  gf::build_specimen(w, s);
+  REQUIRE(gf::own_strengths(w.bonds));
+  const double per_bond =
+      static_cast<double>(gf::column_bytes(w.bonds)) / static_cast<double>(w.bonds.size());
+  const double largest = static_cast<double>(gf::row_bytes<gf::BondTable>(gf::RowColumns::Largest));
+  const double own_normal = sizeof(uint32_t) + sizeof(gf::Vec3);
+  CAPTURE(per_bond, largest, w.bonds.normal.entries(), w.bonds.size());
+  CHECK(largest == static_cast<double>(gf::row_bytes<gf::BondTable>()) + 2 * sizeof(double) + own_normal);
+  CHECK(per_bond <= largest);
+  CHECK(per_bond >= largest - own_normal);
+  const double tables = static_cast<double>(gf::column_bytes(w.particles) + gf::column_bytes(w.contacts) +
+                                            gf::column_bytes(w.bonds) + gf::column_bytes(w.wall_contacts) +
+                                            gf::column_bytes(w.store));
   CHECK(tables / static_cast<double>(w.particles.size()) < z.bytes_per_ball);
 }
 

@@ -2,8 +2,11 @@
 // A row exists for every candidate pair within the skin; it is active (carries force) when its
 // gap is at most the reference gap. History (shear force, last normal, reference gap) is carried
 // across neighbour-list rebuilds by merging on the sorted (i, j) key. A ball-ball row's friction
-// is no column: contact_friction() below reads it from the row's material or joint plane.
+// is no column: contact_friction() below reads it from the row's material or joint plane. The
+// joint plane is a sparse column (ecs/columns.hpp) with entries for the smooth-joint rows only,
+// read through joint_of().
 #pragma once
+#include <cassert>
 #include <cstdint>
 #include <vector>
 
@@ -24,7 +27,7 @@ struct ContactTable {
   std::vector<double> ref_gap;       // (n) PFC rgap g_r, m: overlap delta = g_r - g
   std::vector<Vec3> shear_force;     // (n) accumulated shear force on body 2, N (history)
   std::vector<Vec3> normal;          // (n) contact normal of the last step (history, for rotation)
-  std::vector<uint32_t> joint;       // (n) joint-plane index for SmoothJoint, else kNoJoint
+  SparseColumn<uint32_t> joint;      // (smooth-joint rows) joint-plane index
   std::vector<double> normal_force;  // (n) normal force, compression positive, N (output)
 
   size_t size() const { return i.size(); }
@@ -48,11 +51,18 @@ inline size_t lower_bound_pair(const ContactTable& C, uint32_t a, uint32_t b) {
   return lo;
 }
 
+// The joint plane of smooth-joint row c.
+inline uint32_t joint_of(const ContactTable& C, size_t c) {
+  const uint32_t* jp = C.joint.find(c);
+  assert(jp && "a smooth-joint row has its joint plane");
+  return *jp;
+}
+
 // The Coulomb coefficient mu of ball-ball row c: the contact material M's for a linear row, its
 // joint plane's (J) for a smooth joint.
 inline double contact_friction(const ContactTable& C, const ContactMaterial& M, const JointPlaneTable& J,
                                size_t c) {
-  return C.law[c] == ContactLaw::SmoothJoint ? J.friction[C.joint[c]] : M.friction;
+  return C.law[c] == ContactLaw::SmoothJoint ? J.friction[joint_of(C, c)] : M.friction;
 }
 
 struct WallContactTable {
@@ -72,7 +82,5 @@ struct WallContactTable {
   }
 };
 static_assert(only_columns<WallContactTable>, "every WallContactTable member is listed in columns()");
-
-inline constexpr uint32_t kNoJoint = 0xffffffffu;
 
 }  // namespace gf

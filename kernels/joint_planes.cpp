@@ -77,7 +77,7 @@ void make_smooth_joint(World& world, size_t c, size_t jp, double ref_separation,
   Vec3 nj = world.joints.normal[jp];
   if (dot(nj, P.position[b] - P.position[a]) < 0.0) nj = -nj;  // n_j . n >= 0 (section 3.1)
   C.law[c] = ContactLaw::SmoothJoint;
-  C.joint[c] = static_cast<uint32_t>(jp);
+  C.joint.set(c, static_cast<uint32_t>(jp));
   C.kn[c] = s.kn;
   C.ks[c] = s.ks;                 // its friction is the plane's (contact_friction)
   C.ref_gap[c] = ref_separation;  // the SJ row keeps u_ref in the reference-gap column

@@ -33,7 +33,7 @@ inline constexpr std::array<std::string_view, 2> kContactLawNames = {"linear", "
   const double mu = contact_friction(C, M, joints, c);
   switch (C.law[c]) {
     case ContactLaw::SmoothJoint: {
-      const uint32_t jp = C.joint[c];
+      const uint32_t jp = joint_of(C, c);
       Vec3 nj = joints.normal[jp];
       if (dot(nj, f.normal) < 0.0) nj = -nj;
       const double u = dot(f.branch, nj);

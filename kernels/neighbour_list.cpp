@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -30,7 +31,9 @@ double default_skin(const World& world) {
 
 // New rows for the candidate pairs; a pair already in the old table keeps its row's history.
 // Parallel over blocks of rows: each block finds its start in the old table by binary search,
-// then merges linearly; every row is written by one task only.
+// then merges linearly; every row is written by one task only. The few smooth-joint rows' joint
+// planes (a sparse column, which copy_row leaves alone) follow their pairs afterwards, and new
+// rows across a flaw take theirs, in one task.
 void merge_ball_contacts(World& world, const PairList& pairs) {
   const auto& P = world.particles;
   const auto& M = world.materials.contact;
@@ -55,17 +58,21 @@ void merge_ball_contacts(World& world, const PairList& pairs) {
       const double kn = contact_kn(M, R1, R2);
       const double ks = M.stiffness_ratio > 0.0 ? kn / M.stiffness_ratio : 0.0;
       const Vec3 d = P.position[b] - P.position[a];
-      // i, j, law, kn, ks, ref_gap, shear_force, normal, joint, normal_force
-      set_row(C, c, a, b, ContactLaw::Linear, kn, ks, 0.0, Vec3{}, (1.0 / norm(d)) * d, kNoJoint, 0.0);
+      // i, j, law, kn, ks, ref_gap, shear_force, normal, joint (none: linear), normal_force
+      set_row(C, c, a, b, ContactLaw::Linear, kn, ks, 0.0, Vec3{}, (1.0 / norm(d)) * d,
+              std::optional<uint32_t>{}, 0.0);
       fresh[c] = 1;
     }
   });
+  for (size_t k = 0; k < old.joint.entries(); ++k) {  // ascending old rows: ascending new rows
+    const size_t o = old.joint.rows[k];
+    const size_t c = lower_bound_pair(C, old.i[o], old.j[o]);
+    if (c < n && C.i[c] == old.i[o] && C.j[c] == old.j[o]) C.joint.append(c, old.joint.values[k]);
+  }
   world.contacts = std::move(C);
   if (world.joints.size() == 0) return;
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 4096), [&](const auto& range) {
-    for (size_t c = range.begin(); c != range.end(); ++c)  // new contacts across a flaw (3.3 step 4)
-      if (fresh[c]) assign_joint_law(world, c);            // writes row c only
-  });
+  for (size_t c = 0; c < n; ++c)               // new contacts across a flaw (3.3 step 4)
+    if (fresh[c]) assign_joint_law(world, c);  // few: most rows survive a rebuild
 }
 
 // Ball-wall candidates (gap < skin), brute force over the few walls. Parallel and deterministic:

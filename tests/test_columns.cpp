@@ -37,6 +37,14 @@ bool own_normals_where_no_linear_row(const World& w) {
   return right;
 }
 
+// Whether exactly the smooth-joint rows have a joint plane (ContactTable::joint, a sparse column).
+bool joints_follow_laws(const ContactTable& C) {
+  bool follow = true;
+  for (size_t c = 0; c < C.size(); ++c)
+    follow = follow && (C.law[c] == ContactLaw::SmoothJoint) == (C.joint.find(c) != nullptr);
+  return follow;
+}
+
 }  // namespace
 
 TEST_CASE("append, set, copy and gather move whole rows", "[unit][ecs]") {
@@ -185,6 +193,15 @@ TEST_CASE("every table keeps one value per row in every column", "[unit][ecs]") 
   install_joint_planes(box, {s, s});  // two planes: the face and kept-bond lists grow with them
   CHECK(box.joints.size() == 2);
   CHECK(all_lengths_agree(box));
+  CHECK(own_normals_where_no_linear_row(box));
+  REQUIRE(box.contacts.joint.entries() > 0);
+  CHECK(joints_follow_laws(box.contacts));
+  std::vector<uint32_t> reversed(box.particles.size());
+  for (uint32_t r = 0; r < reversed.size(); ++r) reversed[r] = static_cast<uint32_t>(reversed.size() - 1 - r);
+  box.permute(reversed);  // the rows move: the next step's rebuild carries the joint planes
+  test::run_steps(box, 2);
+  CHECK(all_lengths_agree(box));
+  CHECK(joints_follow_laws(box.contacts));
   CHECK(own_normals_where_no_linear_row(box));
 }
 

@@ -27,7 +27,7 @@
 
 namespace gf {
 
-inline constexpr int kCheckpointFormat = 2;  // 2: the bonds' normals a sparse column
+inline constexpr int kCheckpointFormat = 2;  // 2: sparse columns (bond normals, joint planes of rows)
 
 // A checkpoint that cannot be used; what() says why. Bad input: exit code 2.
 struct CheckpointError : std::invalid_argument {

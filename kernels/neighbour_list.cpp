@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -28,22 +29,11 @@ double default_skin(const World& world) {
   return 0.2 * *std::min_element(r.begin(), r.end());
 }
 
-// First row of `old` whose key (i, j) is not below (a, b); the rows are sorted by (i, j).
-size_t lower_bound_pair(const ContactTable& old, uint32_t a, uint32_t b) {
-  size_t lo = 0, hi = old.size();
-  while (lo < hi) {
-    const size_t mid = lo + (hi - lo) / 2;
-    if (old.i[mid] < a || (old.i[mid] == a && old.j[mid] < b))
-      lo = mid + 1;
-    else
-      hi = mid;
-  }
-  return lo;
-}
-
 // New rows for the candidate pairs; a pair already in the old table keeps its row's history.
 // Parallel over blocks of rows: each block finds its start in the old table by binary search,
-// then merges linearly; every row is written by one task only.
+// then merges linearly; every row is written by one task only. The few smooth-joint rows' joint
+// planes (a sparse column, which copy_row leaves alone) follow their pairs afterwards, and new
+// rows across a flaw take theirs, in one task.
 void merge_ball_contacts(World& world, const PairList& pairs) {
   const auto& P = world.particles;
   const auto& M = world.materials.contact;
@@ -68,17 +58,21 @@ void merge_ball_contacts(World& world, const PairList& pairs) {
       const double kn = contact_kn(M, R1, R2);
       const double ks = M.stiffness_ratio > 0.0 ? kn / M.stiffness_ratio : 0.0;
       const Vec3 d = P.position[b] - P.position[a];
-      // i, j, law, kn, ks, ref_gap, shear_force, normal, joint, normal_force
-      set_row(C, c, a, b, ContactLaw::Linear, kn, ks, 0.0, Vec3{}, (1.0 / norm(d)) * d, kNoJoint, 0.0);
+      // i, j, law, kn, ks, ref_gap, shear_force, normal, joint (none: linear), normal_force
+      set_row(C, c, a, b, ContactLaw::Linear, kn, ks, 0.0, Vec3{}, (1.0 / norm(d)) * d,
+              std::optional<uint32_t>{}, 0.0);
       fresh[c] = 1;
     }
   });
+  for (size_t k = 0; k < old.joint.entries(); ++k) {  // ascending old rows: ascending new rows
+    const size_t o = old.joint.rows[k];
+    const size_t c = lower_bound_pair(C, old.i[o], old.j[o]);
+    if (c < n && C.i[c] == old.i[o] && C.j[c] == old.j[o]) C.joint.append(c, old.joint.values[k]);
+  }
   world.contacts = std::move(C);
   if (world.joints.size() == 0) return;
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 4096), [&](const auto& range) {
-    for (size_t c = range.begin(); c != range.end(); ++c)  // new contacts across a flaw (3.3 step 4)
-      if (fresh[c]) assign_joint_law(world, c);            // writes row c only
-  });
+  for (size_t c = 0; c < n; ++c)               // new contacts across a flaw (3.3 step 4)
+    if (fresh[c]) assign_joint_law(world, c);  // few: most rows survive a rebuild
 }
 
 // Ball-wall candidates (gap < skin), brute force over the few walls. Parallel and deterministic:
@@ -152,34 +146,44 @@ std::vector<uint32_t> shared_rows(const ContactTable& C, const BondTable& B) {
   return row;
 }
 
-// Before the old contact rows go: the normal history a bond keeps in its row
-// (kernels/bond_normal.hpp) is copied into the bond's own column.
-void move_bond_normals_out_of_rows(World& world) {
+// Before the old contact rows go: every intact bond's normal history, out of its row or its own
+// entry (kernels/bond_normal.hpp); the other bonds have none (zero here).
+std::vector<Vec3> bond_normal_history(const World& world) {
   const auto& C = world.contacts;
-  auto& B = world.bonds;
+  const auto& B = world.bonds;
   const std::vector<uint32_t> row = shared_rows(C, B);
-  for (size_t b = 0; b < B.size(); ++b)
-    if (row[b] != kNoBond && normal_in_row(C, B, row[b], static_cast<uint32_t>(b)))
-      B.normal[b] = C.normal[row[b]];
+  std::vector<Vec3> history(B.size());
+  for (size_t b = 0; b < B.size(); ++b) {
+    if (B.state[b] != BondState::Intact) continue;
+    const bool in_row = row[b] != kNoBond && normal_in_row(C, B, row[b], static_cast<uint32_t>(b));
+    history[b] = in_row ? C.normal[row[b]] : own_normal(B, b);
+  }
+  return history;
 }
 
 // The bonds that share the new rows (NeighbourState::contact_bond); the others are lone bonds,
-// each with its own slot. Then a shared row takes its bond's normal history.
-void pair_bonds_with_contacts(World& world) {
+// each with its own slot. Then every intact bond's normal history goes to its new place: a
+// shared linear row, or the bond's own entry (the new entries replace the old ones).
+void pair_bonds_with_contacts(World& world, const std::vector<Vec3>& history) {
   auto& C = world.contacts;
-  const auto& B = world.bonds;
+  auto& B = world.bonds;
   auto& N = world.neighbours;
   const std::vector<uint32_t> row = shared_rows(C, B);
   N.contact_bond.assign(C.size(), kNoBond);
   N.lone_bonds.clear();
+  SparseColumn<Vec3> own;
   for (size_t b = 0; b < B.size(); ++b) {
-    if (row[b] == kNoBond) {
+    if (row[b] == kNoBond)
       N.lone_bonds.push_back(static_cast<uint32_t>(b));
-      continue;
-    }
-    N.contact_bond[row[b]] = static_cast<uint32_t>(b);
-    if (normal_in_row(C, B, row[b], static_cast<uint32_t>(b))) C.normal[row[b]] = B.normal[b];
+    else
+      N.contact_bond[row[b]] = static_cast<uint32_t>(b);
+    if (B.state[b] != BondState::Intact) continue;
+    if (row[b] != kNoBond && normal_in_row(C, B, row[b], static_cast<uint32_t>(b)))
+      C.normal[row[b]] = history[b];
+    else
+      own.append(b, history[b]);
   }
+  B.normal = std::move(own);
 }
 
 // Slots [pairs | lone bonds | wall contacts]; CSR rows list each particle's slots in ascending order.
@@ -267,10 +271,10 @@ bool update_neighbours(World& world) {
   }
   PairList pairs;
   find_candidate_pairs(world.particles.position, world.particles.radius, N.skin, pairs);
-  move_bond_normals_out_of_rows(world);
+  const std::vector<Vec3> bond_normals = bond_normal_history(world);
   merge_ball_contacts(world, pairs);
   merge_wall_contacts(world, N.skin);
-  pair_bonds_with_contacts(world);
+  pair_bonds_with_contacts(world, bond_normals);
   layout_force_store(world);
   N.position_at_build = world.particles.position;
   N.wall_point_at_build = world.walls.point;

@@ -88,9 +88,10 @@ inline bool lanes_take_all_rows(const World& w) {
   return true;
 }
 
+// (memcmp's pointers must not be null even for 0 bytes, and an empty vector's data() may be.)
 template <class T>
 bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
+  return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);
 }
 
 // Whether two worlds agree bit for bit in every column the pair kernel writes, and list the same

@@ -6,7 +6,6 @@
 // are laid out again and dt is re-estimated.
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <optional>
 
 #include <tbb/blocked_range.h>
@@ -17,6 +16,7 @@
 #include "kernels/bond_normal.hpp"
 #include "kernels/broadphase.hpp"
 #include "kernels/contact_stiffness.hpp"
+#include "kernels/displacement_max.hpp"
 #include "kernels/joint_planes.hpp"
 #include "kernels/systems.hpp"
 
@@ -239,31 +239,24 @@ double max_wall_displacement(const World& world) {
 double max_displacement_since_build(const World& world) {
   const auto& x = world.particles.position;
   const auto& x0 = world.neighbours.position_at_build;
-  // max is exact and order-free: deterministic. A NaN (a position that is not finite) is kept,
-  // where std::max would drop it: the stability monitor reads it.
-  constexpr double nan = std::numeric_limits<double>::quiet_NaN();
   const double max2 = tbb::parallel_reduce(
       tbb::blocked_range<size_t>(0, x.size(), 4096), 0.0,
       [&](const auto& r, double m) {
-        bool finite = true;
-        for (size_t p = r.begin(); p != r.end(); ++p) {
-          const double d2 = norm2(x[p] - x0[p]);
-          m = std::max(m, d2);
-          finite = finite && d2 == d2;
-        }
-        return finite ? m : nan;
+        DisplacementMax task{m, m == m};
+        for (size_t p = r.begin(); p != r.end(); ++p) task.add(norm2(x[p] - x0[p]));
+        return task.value();
       },
-      [](double a, double b) { return a != a || b != b ? nan : std::max(a, b); });
+      DisplacementMax::join);
   return std::sqrt(max2);
 }
 
-bool update_neighbours(World& world) {
+bool update_neighbours(World& world, std::optional<double> moved) {
   auto& N = world.neighbours;
   if (N.skin <= 0.0) N.skin = default_skin(world);
   N.max_displacement = 0.0;
   if (N.valid && N.position_at_build.size() == world.particles.size() &&
       N.wall_point_at_build.size() == world.walls.size()) {
-    const double dball = max_displacement_since_build(world);
+    const double dball = moved ? *moved : max_displacement_since_build(world);
     N.max_displacement = dball;
     if (!std::isfinite(dball)) return false;  // no grid of non-finite positions: the monitor stops
     const double dwall = max_wall_displacement(world);

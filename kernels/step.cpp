@@ -4,7 +4,8 @@
 // the motion just made) and the gather. After step() the particle forces match the positions.
 // The stability monitor (kernels/stability_monitor.hpp) checks dt before the integration and
 // the motion after the neighbour check (from its displacement reduction); a rebuild renews the
-// monitor's travel bound.
+// monitor's travel bound. The integration measures the balls' displacement since the last build
+// in its own pass, so the neighbour check reads no position again.
 #include "kernels/stability_monitor.hpp"
 #include "kernels/systems.hpp"
 
@@ -13,8 +14,8 @@ namespace gf {
 void step(World& world) {
   if (world.clock.dt <= 0.0 && update_neighbours(world)) note_rebuild(world);  // first step: dt estimated
   check_timestep(world);
-  integrate(world);
-  const bool rebuilt = update_neighbours(world);
+  const std::optional<double> moved = integrate_measuring_displacement(world);
+  const bool rebuilt = update_neighbours(world, moved);
   check_motion(world);
   if (rebuilt) note_rebuild(world);
   compute_pair_forces(world);

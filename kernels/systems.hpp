@@ -4,6 +4,7 @@
 // is race-free and bitwise identical at any thread count.
 #pragma once
 #include <cstdint>
+#include <optional>
 
 #include "ecs/world.hpp"
 
@@ -12,12 +13,17 @@ namespace gf {
 // 0. Central-difference integration with local damping using the forces of the last step;
 //    moves walls kinematically and advances the clock.
 void integrate(World& world);
+//    The same, measuring in the same pass the largest ball displacement since the last
+//    neighbour build (what max_displacement_since_build() would return afterwards; none when
+//    the build's positions do not match the balls, which forces a rebuild anyway).
+std::optional<double> integrate_measuring_displacement(World& world);
 // 1. Broadphase when needed: rebuilds candidate pairs, ball-wall candidates, contact history,
 //    the force-store incidence and the timestep when any ball moved more than half the skin.
 //    Returns true if it rebuilt. Leaves the largest ball displacement since the last build in
 //    neighbours.max_displacement (for the stability monitor); with a position that is not
-//    finite it does not rebuild.
-bool update_neighbours(World& world);
+//    finite it does not rebuild. moved: that displacement if the caller has measured it for the
+//    current positions (integrate_measuring_displacement), else it is measured here.
+bool update_neighbours(World& world, std::optional<double> moved = std::nullopt);
 // 2. Ball-ball contact forces (law per contact, kernels/law_table.hpp) and parallel-bond forces
 //    and breakage into the force store, one work item per candidate pair (a bonded pair's frame
 //    is shared by its two laws); lists the bonds that broke this step in

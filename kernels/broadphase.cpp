@@ -5,9 +5,9 @@
 // The search walks the occupied voxels leaf by leaf (performance.md 2.2: no radial query per
 // ball): one voxel-box query per occupied voxel collects the neighbourhood's balls into a small
 // SoA buffer, and every ball of the voxel is tested against it with our own distance test.
-// Two passes (count, then fill at prefix-summed offsets) write each ball's partners j > i
-// directly into the output; each ball's run is sorted, giving the (i, j) order whatever the
-// voxel order or thread schedule.
+// One pass keeps each leaf's balls with their partners j > i (per leaf, so each buffer has one
+// writer); a prefix sum of the counts then places each ball's run in the output, where it is
+// sorted, giving the (i, j) order whatever the voxel order or thread schedule.
 #include "kernels/broadphase.hpp"
 
 #include <algorithm>
@@ -104,18 +104,31 @@ void voxel_pairs(const LeafNode& leaf, openvdb::Index offset, PointIndexGrid::Co
   }
 }
 
-// Runs voxel_pairs over every occupied voxel, in parallel over leaves.
-template <class Visit>
-void for_each_pair(const PointIndexGrid& grid, const std::vector<const LeafNode*>& leaves,
-                   std::span<const Vec3> position, std::span<const double> radius, double skin,
-                   Visit&& visit) {
+// One leaf's balls as the search met them, each with its partner count, and all their partners
+// in the same order.
+struct LeafPairs {
+  std::vector<uint32_t> ball, count, partners;
+};
+
+// Runs voxel_pairs over every occupied voxel, in parallel over leaves; leaf l's balls and
+// partners go to found[l].
+void find_leaf_pairs(const PointIndexGrid& grid, const std::vector<const LeafNode*>& leaves,
+                     std::span<const Vec3> position, std::span<const double> radius, double skin,
+                     std::vector<LeafPairs>& found) {
   tbb::parallel_for(tbb::blocked_range<size_t>(0, leaves.size(), 1), [&](const auto& range) {
     auto acc = grid.getConstAccessor();  // one accessor and one iterator per task
     openvdb::tools::PointIndexIterator<PointIndexTree> it;
     Neighbourhood nb;
-    for (size_t l = range.begin(); l != range.end(); ++l)
+    for (size_t l = range.begin(); l != range.end(); ++l) {
+      LeafPairs& f = found[l];
       for (auto v = leaves[l]->cbeginValueOn(); v; ++v)
-        voxel_pairs(*leaves[l], v.pos(), acc, it, nb, position, radius, skin, visit);
+        voxel_pairs(*leaves[l], v.pos(), acc, it, nb, position, radius, skin,
+                    [&](uint32_t i, const uint32_t* partners, size_t count) {
+                      f.ball.push_back(i);
+                      f.count.push_back(static_cast<uint32_t>(count));
+                      f.partners.insert(f.partners.end(), partners, partners + count);
+                    });
+    }
   });
 }
 
@@ -137,21 +150,29 @@ void find_candidate_pairs(std::span<const Vec3> position, std::span<const double
   std::vector<const LeafNode*> leaves;
   grid->tree().getNodes(leaves);
 
-  std::vector<uint32_t> start(n + 1, 0);  // pass 1: partners per ball, then prefix sum
-  for_each_pair(*grid, leaves, position, radius, skin, [&](uint32_t i, const uint32_t*, size_t count) {
-    start[i + 1] = static_cast<uint32_t>(count);
-  });
+  std::vector<LeafPairs> found(leaves.size());
+  find_leaf_pairs(*grid, leaves, position, radius, skin, found);
+  std::vector<uint32_t> start(n + 1, 0);  // partners per ball (a ball lies in one voxel), prefix sum
+  for (const LeafPairs& f : found)
+    for (size_t k = 0; k < f.ball.size(); ++k) start[f.ball[k] + 1] = f.count[k];
   for (size_t p = 0; p < n; ++p) start[p + 1] += start[p];
   out.i.resize(start[n]);
   out.j.resize(start[n]);
-  // pass 2: each ball writes its own run [start[i], start[i+1]) (a ball lies in one voxel, so
-  // one task), sorted so that the order is (i, j) whatever the voxel order
-  for_each_pair(*grid, leaves, position, radius, skin,
-                [&](uint32_t i, const uint32_t* partners, size_t count) {
-                  std::fill(out.i.begin() + start[i], out.i.begin() + start[i + 1], i);
-                  std::copy(partners, partners + count, out.j.begin() + start[i]);
-                  std::sort(out.j.begin() + start[i], out.j.begin() + start[i + 1]);
-                });
+  // each ball's run [start[i], start[i+1]), sorted so that the order is (i, j) whatever the
+  // voxel order
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, found.size(), 1), [&](const auto& range) {
+    for (size_t l = range.begin(); l != range.end(); ++l) {
+      const LeafPairs& f = found[l];
+      const uint32_t* partners = f.partners.data();
+      for (size_t k = 0; k < f.ball.size(); ++k) {
+        const uint32_t i = f.ball[k];
+        std::fill(out.i.begin() + start[i], out.i.begin() + start[i + 1], i);
+        std::copy(partners, partners + f.count[k], out.j.begin() + start[i]);
+        std::sort(out.j.begin() + start[i], out.j.begin() + start[i + 1]);
+        partners += f.count[k];
+      }
+    }
+  });
 }
 
 }  // namespace gf

@@ -172,7 +172,9 @@ if(GRAINFRAC_WITH_MPI)
   # case): the same result files as the local run (tests/mpi/study_ranks.sh).
   add_test(NAME mpi_study_ranks
     COMMAND bash ${CMAKE_SOURCE_DIR}/tests/mpi/study_ranks.sh $<TARGET_FILE:grainfrac> ${MPIEXEC_EXECUTABLE})
-  set_tests_properties(mpi_study_ranks PROPERTIES LABELS mpi)
+  # COST: ctest starts it first (its 75 s, one launch after another, overlap the Catch2 cases
+  # instead of running alone at the end of a parallel ctest).
+  set_tests_properties(mpi_study_ranks PROPERTIES LABELS mpi COST 1000)
   if(GRAINFRAC_SANITIZE MATCHES "address")
     # OpenMPI leaves its MPI_Init allocations to the exit, from plugins it has unloaded by then,
     # so LeakSanitizer can neither name nor suppress them: leak checking off for this entry only

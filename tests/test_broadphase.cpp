@@ -99,7 +99,7 @@ TEST_CASE("broadphase is exact for clustered layouts and for a few balls far apa
   CHECK(std::find(expected.begin(), expected.end(), far_pair) != expected.end());
 }
 
-TEST_CASE("broadphase output is identical at 1 and 2 threads", "[broadphase][determinism]") {
+TEST_CASE("broadphase output is identical at 1 and 2 threads", "[broadphase][determinism][threads]") {
   const Layout l = random_box(5000, 12e-3, 0.2e-3, 1.5, 3);
   std::vector<std::pair<uint32_t, uint32_t>> one, two;
   {

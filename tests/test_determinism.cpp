@@ -21,7 +21,7 @@ uint64_t run_and_hash(int threads, size_t& cracks) {
 
 }  // namespace
 
-TEST_CASE("trajectory and cracks are bitwise identical at 1, 2 and 3 threads", "[determinism]") {
+TEST_CASE("trajectory and cracks are bitwise identical at 1, 2 and 3 threads", "[determinism][threads]") {
   size_t c1 = 0, c2 = 0, c3 = 0;
   const uint64_t h1 = run_and_hash(1, c1);
   const uint64_t h2 = run_and_hash(2, c2);

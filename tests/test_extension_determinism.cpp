@@ -102,7 +102,7 @@ bool same_cracks(const std::vector<CrackRecord>& a, const std::vector<CrackRecor
 }  // namespace
 
 TEST_CASE("with every extension on, specimen, history and cracks are bitwise the same at 1 and 2 threads",
-          "[determinism][rate][scatter][seating]") {
+          "[determinism][threads][rate][scatter][seating]") {
   const ExtendedRun one = run_extended(1), two = run_extended(2);
   const World& w = one.world;
   // The run exercises what it checks: the rate law is on, the strengths scattered, the toe set,

@@ -97,7 +97,8 @@ void check_golden(const std::string& scene, uint64_t got) {
 
 }  // namespace
 
-TEST_CASE("golden state hash: the bonded lattice after 2000 loading steps", "[determinism][golden]") {
+TEST_CASE("golden state hash: the bonded lattice after 2000 loading steps",
+          "[determinism][threads][golden]") {
   const SceneDescription s =
       load_scene_file(std::filesystem::path(GRAINFRAC_SOURCE_DIR) / "scenes/lattice_box.toml");
   for (int threads : {1, 2}) {
@@ -106,7 +107,7 @@ TEST_CASE("golden state hash: the bonded lattice after 2000 loading steps", "[de
   }
 }
 
-TEST_CASE("golden state hash: the crushed block after 3000 steps", "[determinism][golden]") {
+TEST_CASE("golden state hash: the crushed block after 3000 steps", "[determinism][threads][golden]") {
   check_golden("crushed_block_built", built_block_hash(test::crushed_block()));
   for (int threads : {1, 2}) {
     CAPTURE(threads);
@@ -115,7 +116,7 @@ TEST_CASE("golden state hash: the crushed block after 3000 steps", "[determinism
 }
 
 TEST_CASE("golden state hash: the paper grain at reduced size, genesis and 1000 loading steps",
-          "[determinism][golden]") {
+          "[determinism][threads][golden]") {
   for (int threads : {1, 2}) {
     CAPTURE(threads);
     check_golden("paper_small", loaded_scene_hash(paper_small(), 1000, threads));

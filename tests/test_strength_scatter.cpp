@@ -161,7 +161,7 @@ TEST_CASE("gaussian strength factors follow N(1, s) truncated to w > 0.05", "[an
 
 TEST_CASE(
     "a bond's strength factors depend on the seed and its balls only, at any thread count and row order",
-    "[determinism][scatter]") {
+    "[determinism][threads][scatter]") {
   // Balls of a small lattice, bonded once as placed (1 thread) and once with their rows
   // reversed (2 threads): each pair of ids gets the same strengths, bit for bit.
   World one;

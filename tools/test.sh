@@ -8,7 +8,7 @@
 #  style       tools/check_style.sh: clang-format on every C++ file, clang-tidy on every .cpp
 #              outside tests/ (the analyzer on tools/style_checked_files.txt), a job per core.
 #  sanitizers  tools/test_sanitized.sh: the [unit] cases under ASan+UBSan, then one bounded
-#              libFuzzer run per target in that build, then the [determinism] cases under TSan
+#              libFuzzer run per target in that build, then the [threads] cases under TSan
 #              with a libtbb built with TSan from Debian's source (fetched from deb.debian.org:
 #              CI needs the network there too); what each covers and why: there.
 # Budget (CI: 2 cores, clean clone, no ccache): the whole script about 25 min of wall time, i.e.

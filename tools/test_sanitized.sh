@@ -16,11 +16,18 @@
 #        every run, so its cost and its result do not depend on the machine's speed) on its seed
 #        corpus, in the asan build (alone: the fuzz targets and the layers below them): a crash,
 #        sanitizer report, leak, timeout (10 s) or out-of-memory (2 GB) fails, and so does a run
-#        that executed fewer inputs than asked. FUZZ_RUNS scales every count.
-#  tsan  TSan build of engine, scenes and lab and the test files that hold the [determinism]
-#        cases; ctest runs those cases, which run the engine's parallel kernels (oneTBB) at several
-#        thread counts, and the golden state hashes, whose GCC values clang must give too
-#        (tests/test_golden_hashes.cpp says why one table serves both). Debian's libtbb is not
+#        that executed fewer inputs than asked. The three targets run at once, one process each.
+#        FUZZ_RUNS scales every count.
+#  tsan  TSan build of engine, scenes and lab and the test files that hold the [threads] cases;
+#        ctest runs those cases: the [determinism] cases that run the engine's parallel loops
+#        (oneTBB) on worlds large enough to split into tasks (5,000 balls to the paper grain at
+#        reduced size), at several thread counts: the broadphase, whole runs with and without
+#        every extension, the bonding of scattered strengths, and the golden state hashes, whose
+#        GCC values clang must give too (tests/test_golden_hashes.cpp says why one table serves
+#        both). The other [determinism] cases compare one law's bits with another's, or a SIMD
+#        target's with the scalar row (the Release stage runs them): under TSan they took 160
+#        of the 310 CPU s, and the parallel loops they pass through (broadphase, bonding, the
+#        step) are those the [threads] cases run at 1 and 2 threads. Debian's libtbb is not
 #        instrumented: TSan would see none of the scheduler's synchronisation and report every
 #        parallel loop body as a race with the code around the loop, in our frames, where no
 #        libtbb-scoped suppression can tell it from a real race; so the stage first builds libtbb
@@ -62,32 +69,43 @@ asan() {
   ctest --preset asan -j"$jobs" --no-tests=error -L '^catch2$'
 }
 
-fuzz() {
-  local target runs log executed
+fuzz_target() {  # fuzz_target TARGET: its bounded run; prints its outcome, fails on a finding
+  local target=$1 runs log executed
+  runs=$((fuzz_runs[$target] * scale))
+  log=build-asan/fuzz/$target.log
+  rm -rf "build-asan/fuzz/$target" build-asan/fuzz/"$target"-*
+  mkdir -p "build-asan/fuzz/$target"  # inputs the run adds go here, the checked-in seeds stay as they are
+  echo "test_sanitized: fuzz_$target, $runs executions"
+  if ! ASAN_OPTIONS=detect_leaks=1 ./build-asan/fuzz_"$target" -runs="$runs" -seed=1 -timeout=10 \
+    -rss_limit_mb=2048 -max_len=16384 -print_final_stats=1 \
+    -artifact_prefix=build-asan/fuzz/"$target"- "build-asan/fuzz/$target" tests/fuzz/corpus/"$target" \
+    >"$log" 2>&1; then
+    tail -n 60 "$log" >&2
+    echo "test_sanitized: fuzz_$target found a failing input: $(ls build-asan/fuzz/"$target"-* 2>/dev/null)" >&2
+    return 1
+  fi
+  executed=$(awk '/stat::number_of_executed_units/ { print $2 }' "$log")
+  if ((${executed:-0} < runs)); then
+    echo "test_sanitized: fuzz_$target executed ${executed:-no} inputs, expected $runs ($log)" >&2
+    return 1
+  fi
+  echo "test_sanitized: fuzz_$target: $executed executions, $(ls "build-asan/fuzz/$target" | wc -l) new corpus inputs, no finding"
+}
+
+fuzz() {  # the three targets at once (each is one process on one core; -seed=1 keeps every run's inputs)
+  local target failed=0
+  local -A pid
   cmake --preset asan >/dev/null  # the asan stage's build; alone, only the fuzz targets' layers
   cmake --build --preset asan -j"$jobs" --target fuzz_scene fuzz_dataset fuzz_mesh
   mkdir -p build-asan/fuzz
   for target in scene dataset mesh; do
-    runs=$((fuzz_runs[$target] * scale))
-    log=build-asan/fuzz/$target.log
-    rm -rf "build-asan/fuzz/$target" build-asan/fuzz/"$target"-*
-    mkdir -p "build-asan/fuzz/$target"  # inputs the run adds go here, the checked-in seeds stay as they are
-    echo "test_sanitized: fuzz_$target, $runs executions"
-    if ! ASAN_OPTIONS=detect_leaks=1 ./build-asan/fuzz_"$target" -runs="$runs" -seed=1 -timeout=10 \
-      -rss_limit_mb=2048 -max_len=16384 -print_final_stats=1 \
-      -artifact_prefix=build-asan/fuzz/"$target"- "build-asan/fuzz/$target" tests/fuzz/corpus/"$target" \
-      >"$log" 2>&1; then
-      tail -n 60 "$log" >&2
-      echo "test_sanitized: fuzz_$target found a failing input: $(ls build-asan/fuzz/"$target"-* 2>/dev/null)" >&2
-      exit 1
-    fi
-    executed=$(awk '/stat::number_of_executed_units/ { print $2 }' "$log")
-    if ((${executed:-0} < runs)); then
-      echo "test_sanitized: fuzz_$target executed ${executed:-no} inputs, expected $runs ($log)" >&2
-      exit 1
-    fi
-    echo "test_sanitized: fuzz_$target: $executed executions, $(ls "build-asan/fuzz/$target" | wc -l) new corpus inputs, no finding"
+    fuzz_target "$target" &
+    pid[$target]=$!
   done
+  for target in scene dataset mesh; do
+    wait "${pid[$target]}" || failed=1
+  done
+  ((failed == 0)) || exit 1
 }
 
 tsan() {
@@ -97,7 +115,7 @@ tsan() {
   # With Debian's uninstrumented libtbb every parallel loop would be reported as a race.
   [[ $(ldd build-tsan/grainfrac_tests) == *build-tsan/onetbb/lib/libtbb* ]] ||
     { echo "test_sanitized: build-tsan/grainfrac_tests does not load the TSan libtbb" >&2; exit 1; }
-  all_cases_entered tsan '[determinism]'
+  all_cases_entered tsan '[threads]'
   ctest --preset tsan -j"$jobs" --no-tests=error
 }
 

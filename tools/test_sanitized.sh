@@ -34,6 +34,10 @@
 #        itself with TSan from Debian's source of the installed version (tools/tsan_onetbb.sh,
 #        into build-tsan/onetbb; it fails if the source cannot be fetched) and checks that the
 #        tests load it. The engine has no std::thread backend to run the loops on instead.
+# Both presets compile at -O1 with line tables only (-gline-tables-only): every frame of a report
+# keeps its file and line, at 9-32 % less compile CPU per file than full -g (measured
+# 2026-12-18 on four of the asan build's files, the Catch2 runner 50.0 -> 37.3 CPU s); a
+# debugger session that wants variables sets CMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g.
 # STAGES picks stages (default "asan fuzz tsan", what CI runs). CPU, clean folders, no ccache
 # (README "Reliability"): asan and fuzz 893 s together (the last clean CI), tsan 565 s (measured
 # alone: the libtbb fetch and build, the TSan build, its 17 cases, no race report). With release

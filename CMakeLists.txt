@@ -114,7 +114,7 @@ function(grainfrac_layer target)
 endfunction()
 
 grainfrac_layer(grainfrac_engine ecs kernels)        # the world and the step
-target_link_libraries(grainfrac_engine PUBLIC TBB::tbb hwy::hwy PRIVATE OpenVDB::openvdb)
+target_link_libraries(grainfrac_engine PUBLIC TBB::tbb hwy::hwy)
 grainfrac_layer(grainfrac_scenes scenes)             # scene files, specimen builders, genesis
 target_link_libraries(grainfrac_scenes PUBLIC grainfrac_engine
   PRIVATE OpenVDB::openvdb tomlplusplus::tomlplusplus)

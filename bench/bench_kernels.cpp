@@ -107,7 +107,7 @@ void BM_Integrate(benchmark::State& state) {
   roofline_counters(state, static_cast<double>(w.particles.size()), 60, 200);
 }
 
-// Full neighbour rebuild: OpenVDB grid, candidate pairs, history merge, wall candidates,
+// Full neighbour rebuild: cell list, candidate pairs, history merge, wall candidates,
 // force-store layout and timestep estimate. Items = balls.
 void BM_BroadphaseRebuild(benchmark::State& state) {
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, state.range(0));
@@ -124,7 +124,7 @@ void BM_BroadphaseRebuild(benchmark::State& state) {
       w.particles.size() * 1e-9, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
-// Candidate-pair search alone (the OpenVDB part of the rebuild).
+// Candidate-pair search alone (the cell-list part of the rebuild).
 void BM_CandidatePairs(benchmark::State& state) {
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, state.range(0));
   gf::World& w = loaded_specimen();

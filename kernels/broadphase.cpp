@@ -1,135 +1,162 @@
-// broadphase.cpp: candidate pairs from an OpenVDB sparse grid (tools::PointIndexGrid).
-// Balls are binned into cubic voxels of edge h = 2 R_max + skin (cell-centred: voxel = round(x/h)),
-// so every partner of a ball lies in the 3x3x3 voxels around its own. Only occupied voxels exist
-// (8^3-voxel leaves in a sparse tree), so a few far-apart balls cost nothing extra.
-// The search walks the occupied voxels leaf by leaf (performance.md 2.2: no radial query per
-// ball): one voxel-box query per occupied voxel collects the neighbourhood's balls into a small
-// SoA buffer, and every ball of the voxel is tested against it with our own distance test.
-// One pass keeps each leaf's balls with their partners j > i (per leaf, so each buffer has one
-// writer); a prefix sum of the counts then places each ball's run in the output, where it is
-// sorted, giving the (i, j) order whatever the voxel order or thread schedule.
+// broadphase.cpp: candidate pairs from a sorted cell list.
+// Balls are binned into cubic cells of edge h >= 2 R_max + skin, counted from the bounding box's
+// minimum corner (cell = floor((x - x_min) / h) per axis), so every partner of a ball lies in the
+// 3x3x3 cells around its own. Each ball gets a key (z, y, x cell, ball index) and the balls are
+// sorted by key; only occupied cells appear in the sorted list, so a few far-apart balls cost no
+// dense grid. With x the fastest-varying coordinate, the three cells x-1..x+1 of one (y, z) row
+// are one contiguous run of the sorted list: 9 binary searches find a cell's neighbourhood, and
+// its balls are read from sorted SoA copies of position and radius (no gather per cell).
+// Threading: the keys and the sorted copies in parallel over balls; the sort is tbb::parallel_sort
+// over unique keys (a total order, so the result is the same whatever the schedule); the search
+// in parallel over fixed blocks of cells, each block keeping its balls with their partners j > i
+// (one writer per buffer). A prefix sum of the counts then places each ball's run in the output,
+// where it is sorted, giving the (i, j) order whatever the cell order or thread schedule.
 #include "kernels/broadphase.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <mutex>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
-#include <openvdb/openvdb.h>
-#include <openvdb/tools/PointIndexGrid.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_sort.h>
 
 namespace gf {
 namespace {
 
-using openvdb::tools::PointIndexGrid;
-using openvdb::tools::PointIndexTree;
-using LeafNode = PointIndexTree::LeafNodeType;
+constexpr double kMaxCells = 1073741824.0;  // 2^30 cells per axis: cell coordinates stay 32-bit
 
-// The PointArray interface OpenVDB asks for, over our position column (no copy).
-struct PositionArray {
-  using PosType = openvdb::Vec3R;
-  std::span<const Vec3> x;
-  size_t size() const { return x.size(); }
-  void getPos(size_t n, PosType& xyz) const { xyz = PosType(x[n].x, x[n].y, x[n].z); }
+// A ball's place in the sorted list: (z cell, y cell) in `high`, (x cell, ball index) in `low`,
+// so that comparing (high, low) orders by cell z, y, x and then by ball.
+struct CellKey {
+  uint64_t high, low;
+  uint64_t cell_x() const { return low >> 32; }
+  uint32_t ball() const { return static_cast<uint32_t>(low); }
+  bool operator<(const CellKey& o) const { return high < o.high || (high == o.high && low < o.low); }
 };
 
-// Balls of one 3x3x3 voxel neighbourhood, gathered for the distance tests, and the partners
-// found for one ball.
-struct Neighbourhood {
-  std::vector<uint32_t> index;
-  std::vector<double> x, y, z, r;
-  std::vector<uint32_t> partners;
-  void clear() {
-    index.clear();
-    x.clear();
-    y.clear();
-    z.clear();
-    r.clear();
-  }
+CellKey cell_key(uint64_t cx, uint64_t cy, uint64_t cz, uint32_t ball) { return {(cz << 32) | cy, (cx << 32) | ball}; }
+
+// The cell grid: its minimum corner and cell edge.
+struct CellGrid {
+  Vec3 origin;
+  double h;
 };
 
-void initialize_openvdb() {
-  static std::once_flag once;
-  std::call_once(once, [] { openvdb::initialize(); });
-}
-
-// Voxel coordinates are 32-bit: refuse positions that are not finite or beyond 2^30 voxels.
-void check_grid_range(std::span<const Vec3> position, double h) {
-  constexpr double kLimit = 1073741824.0;  // 2^30 voxels
+// Refuses positions that are not finite; returns the bounding box's minimum corner and extent.
+std::pair<Vec3, Vec3> bounding_box(std::span<const Vec3> position) {
+  Vec3 lo = position[0], hi = position[0];
   for (size_t p = 0; p < position.size(); ++p) {
     const Vec3 v = position[p];
-    if (!(std::fabs(v.x / h) < kLimit && std::fabs(v.y / h) < kLimit && std::fabs(v.z / h) < kLimit))
+    if (!(std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z)))
       throw std::runtime_error("broadphase: ball at row " + std::to_string(p) + " has position (" +
                                std::to_string(v.x) + ", " + std::to_string(v.y) + ", " + std::to_string(v.z) +
-                               ") m, not finite or beyond 2^30 grid cells");
+                               ") m, not finite");
+    lo = {std::min(lo.x, v.x), std::min(lo.y, v.y), std::min(lo.z, v.z)};
+    hi = {std::max(hi.x, v.x), std::max(hi.y, v.y), std::max(hi.z, v.z)};
   }
+  return {lo, hi - lo};
 }
 
-// For every ball i of the occupied voxel (leaf, offset), calls visit(i, partners, count) with
-// its partners j > i (in neighbourhood order). The test loop is branch-free (the partner is
-// always written, the count advances only on a hit), so it does not stall on mispredictions.
-template <class Visit>
-void voxel_pairs(const LeafNode& leaf, openvdb::Index offset, PointIndexGrid::ConstAccessor& acc,
-                 openvdb::tools::PointIndexIterator<PointIndexTree>& it, Neighbourhood& nb,
-                 std::span<const Vec3> position, std::span<const double> radius, double skin, Visit&& visit) {
-  const PointIndexTree::ValueType *begin = nullptr, *end = nullptr;
-  leaf.getIndices(offset, begin, end);
-  const openvdb::Coord c = leaf.offsetToGlobalCoord(offset);
-  it.searchAndUpdate(openvdb::CoordBBox(c.offsetBy(-1), c.offsetBy(1)), acc);
-  nb.clear();
-  for (; it; ++it) {
-    const uint32_t j = *it;
-    nb.index.push_back(j);
-    nb.x.push_back(position[j].x);
-    nb.y.push_back(position[j].y);
-    nb.z.push_back(position[j].z);
-    nb.r.push_back(radius[j]);
-  }
-  nb.partners.resize(nb.index.size());
-  uint32_t* out = nb.partners.data();
-  for (const auto* p = begin; p != end; ++p) {
-    const uint32_t i = *p;
-    const Vec3 xi = position[i];
-    const double ri = radius[i] + skin;
-    size_t count = 0;
-    for (size_t k = 0; k < nb.index.size(); ++k) {
-      const Vec3 d{nb.x[k] - xi.x, nb.y[k] - xi.y, nb.z[k] - xi.z};
-      const double cut = ri + nb.r[k];  // R_i + skin + R_j
-      out[count] = nb.index[k];
-      count += static_cast<size_t>(nb.index[k] > i) & static_cast<size_t>(norm2(d) < cut * cut);  // no branch
+// Cell edge >= the largest cutoff R_i + R_j + skin, with a margin that keeps a pair at exactly
+// the cutoff inside the 27 cells despite rounding: a cell coordinate (x - x_min) / h is rounded
+// twice (subtraction, division), each within 2^-53 relative, so the difference of two balls'
+// coordinates is off by at most 2 * cells * 2^-52 cells; the margin is 1e-9 plus twice that.
+CellGrid cell_grid(std::span<const Vec3> position, double cutoff_max) {
+  const auto [origin, extent] = bounding_box(position);
+  const double span = std::max({extent.x, extent.y, extent.z}) / cutoff_max;  // in cells
+  if (!(span < kMaxCells))
+    throw std::runtime_error("broadphase: the balls span " + std::to_string(span) +
+                             " grid cells (2 R_max + skin each) along an axis, more than 2^30");
+  return {origin, cutoff_max * (1.0 + 1e-9 + 4.0 * (span + 1.0) * 0x1p-52)};
+}
+
+// The balls in sorted order: their keys and SoA copies of their position and radius.
+struct SortedBalls {
+  std::vector<CellKey> key;
+  std::vector<double> x, y, z, r;
+};
+
+void sort_by_cell(std::span<const Vec3> position, std::span<const double> radius, const CellGrid& grid,
+                  SortedBalls& s) {
+  const size_t n = position.size();
+  s.key.resize(n);
+  // cell coordinates start at 1, so that the neighbour cells x-1 and x+2 (the end of a row) exist
+  const auto cell = [&](double v, double v0) { return static_cast<uint64_t>((v - v0) / grid.h) + 1; };
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 4096), [&](const auto& range) {
+    for (size_t p = range.begin(); p != range.end(); ++p) {
+      const Vec3 v = position[p];
+      s.key[p] = cell_key(cell(v.x, grid.origin.x), cell(v.y, grid.origin.y), cell(v.z, grid.origin.z),
+                          static_cast<uint32_t>(p));
     }
-    visit(i, out, count);
-  }
+  });
+  tbb::parallel_sort(s.key.begin(), s.key.end());
+  s.x.resize(n);
+  s.y.resize(n);
+  s.z.resize(n);
+  s.r.resize(n);
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 4096), [&](const auto& range) {
+    for (size_t k = range.begin(); k != range.end(); ++k) {
+      const uint32_t b = s.key[k].ball();
+      s.x[k] = position[b].x;
+      s.y[k] = position[b].y;
+      s.z[k] = position[b].z;
+      s.r[k] = radius[b];
+    }
+  });
 }
 
-// One leaf's balls as the search met them, each with its partner count, and all their partners
-// in the same order.
-struct LeafPairs {
+// Start of each occupied cell's run in the sorted list, and n at the end.
+std::vector<size_t> cell_starts(const std::vector<CellKey>& key) {
+  std::vector<size_t> start{0};
+  for (size_t k = 1; k < key.size(); ++k)
+    if (key[k].high != key[k - 1].high || key[k].cell_x() != key[k - 1].cell_x()) start.push_back(k);
+  start.push_back(key.size());
+  return start;
+}
+
+// One block of cells' balls as the search met them, each with its partner count, and all their
+// partners in the same order.
+struct BlockPairs {
   std::vector<uint32_t> ball, count, partners;
 };
 
-// Runs voxel_pairs over every occupied voxel, in parallel over leaves; leaf l's balls and
-// partners go to found[l].
-void find_leaf_pairs(const PointIndexGrid& grid, const std::vector<const LeafNode*>& leaves,
-                     std::span<const Vec3> position, std::span<const double> radius, double skin,
-                     std::vector<LeafPairs>& found) {
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, leaves.size(), 1), [&](const auto& range) {
-    auto acc = grid.getConstAccessor();  // one accessor and one iterator per task
-    openvdb::tools::PointIndexIterator<PointIndexTree> it;
-    Neighbourhood nb;
-    for (size_t l = range.begin(); l != range.end(); ++l) {
-      LeafPairs& f = found[l];
-      for (auto v = leaves[l]->cbeginValueOn(); v; ++v)
-        voxel_pairs(*leaves[l], v.pos(), acc, it, nb, position, radius, skin,
-                    [&](uint32_t i, const uint32_t* partners, size_t count) {
-                      f.ball.push_back(i);
-                      f.count.push_back(static_cast<uint32_t>(count));
-                      f.partners.insert(f.partners.end(), partners, partners + count);
-                    });
-    }
-  });
+// For every ball of the cell [begin, end) of the sorted list, appends it and its partners j > i
+// to `found`. The neighbourhood is 9 runs of the sorted list (rows x-1..x+1 at each y, z offset).
+// The test loop is branch-free (the partner is always written, the count advances only on a
+// hit), so it does not stall on mispredictions.
+void cell_pairs(size_t begin, size_t end, const SortedBalls& s, double skin, BlockPairs& found) {
+  const CellKey c = s.key[begin];
+  const uint64_t cx = c.cell_x(), cy = c.high & 0xffffffffu, cz = c.high >> 32;
+  size_t row_begin[9], row_end[9], neighbourhood = 0;
+  for (int row = 0; row < 9; ++row) {
+    const uint64_t y = cy + row % 3 - 1, z = cz + row / 3 - 1;
+    row_begin[row] = std::lower_bound(s.key.begin(), s.key.end(), cell_key(cx - 1, y, z, 0)) - s.key.begin();
+    row_end[row] = std::lower_bound(s.key.begin() + row_begin[row], s.key.end(), cell_key(cx + 2, y, z, 0)) -
+                   s.key.begin();
+    neighbourhood += row_end[row] - row_begin[row];
+  }
+  for (size_t k = begin; k != end; ++k) {
+    const uint32_t i = s.key[k].ball();
+    const Vec3 xi{s.x[k], s.y[k], s.z[k]};
+    const double ri = s.r[k] + skin;
+    const size_t first = found.partners.size();
+    found.partners.resize(first + neighbourhood);
+    uint32_t* out = found.partners.data() + first;
+    size_t count = 0;
+    for (int row = 0; row < 9; ++row)
+      for (size_t m = row_begin[row]; m != row_end[row]; ++m) {
+        const uint32_t j = s.key[m].ball();
+        const Vec3 d{s.x[m] - xi.x, s.y[m] - xi.y, s.z[m] - xi.z};
+        const double cut = ri + s.r[m];  // R_i + skin + R_j
+        out[count] = j;
+        count += static_cast<size_t>(j > i) & static_cast<size_t>(norm2(d) < cut * cut);  // no branch
+      }
+    found.partners.resize(first + count);
+    found.ball.push_back(i);
+    found.count.push_back(static_cast<uint32_t>(count));
+  }
 }
 
 }  // namespace
@@ -139,30 +166,31 @@ void find_candidate_pairs(std::span<const Vec3> position, std::span<const double
   out.clear();
   const size_t n = position.size();
   if (n < 2) return;
-  initialize_openvdb();
   const double rmax = *std::max_element(radius.begin(), radius.end());
-  // Voxel edge >= the largest cutoff R_i + R_j + skin; the 1e-9 margin keeps a pair at exactly
-  // the cutoff inside the 27 voxels despite rounding in world-to-index.
-  const double h = (2.0 * rmax + skin) * (1.0 + 1e-9);
-  check_grid_range(position, h);
-  const auto xform = openvdb::math::Transform::createLinearTransform(h);
-  const auto grid = openvdb::tools::createPointIndexGrid<PointIndexGrid>(PositionArray{position}, *xform);
-  std::vector<const LeafNode*> leaves;
-  grid->tree().getNodes(leaves);
+  const CellGrid grid = cell_grid(position, 2.0 * rmax + skin);
+  SortedBalls sorted;
+  sort_by_cell(position, radius, grid, sorted);
+  const std::vector<size_t> cell = cell_starts(sorted.key);
+  const size_t cells = cell.size() - 1;
 
-  std::vector<LeafPairs> found(leaves.size());
-  find_leaf_pairs(*grid, leaves, position, radius, skin, found);
-  std::vector<uint32_t> start(n + 1, 0);  // partners per ball (a ball lies in one voxel), prefix sum
-  for (const LeafPairs& f : found)
+  constexpr size_t kCellsPerBlock = 64;  // fixed blocks: each has its own buffer
+  std::vector<BlockPairs> found((cells + kCellsPerBlock - 1) / kCellsPerBlock);
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, found.size(), 1), [&](const auto& range) {
+    for (size_t b = range.begin(); b != range.end(); ++b)
+      for (size_t c = b * kCellsPerBlock; c < std::min(cells, (b + 1) * kCellsPerBlock); ++c)
+        cell_pairs(cell[c], cell[c + 1], sorted, skin, found[b]);
+  });
+  std::vector<uint32_t> start(n + 1, 0);  // partners per ball (a ball lies in one cell), prefix sum
+  for (const BlockPairs& f : found)
     for (size_t k = 0; k < f.ball.size(); ++k) start[f.ball[k] + 1] = f.count[k];
   for (size_t p = 0; p < n; ++p) start[p + 1] += start[p];
   out.i.resize(start[n]);
   out.j.resize(start[n]);
   // each ball's run [start[i], start[i+1]), sorted so that the order is (i, j) whatever the
-  // voxel order
+  // cell order
   tbb::parallel_for(tbb::blocked_range<size_t>(0, found.size(), 1), [&](const auto& range) {
-    for (size_t l = range.begin(); l != range.end(); ++l) {
-      const LeafPairs& f = found[l];
+    for (size_t b = range.begin(); b != range.end(); ++b) {
+      const BlockPairs& f = found[b];
       const uint32_t* partners = f.partners.data();
       for (size_t k = 0; k < f.ball.size(); ++k) {
         const uint32_t i = f.ball[k];

@@ -1,4 +1,4 @@
-// test_broadphase.cpp: the OpenVDB broadphase against a brute-force O(N^2) search (random,
+// test_broadphase.cpp: the cell-list broadphase against a brute-force O(N^2) search (random,
 // polydisperse up to size ratio 3, clustered and sparse layouts), its determinism across thread
 // counts, contact history across a rebuild, and the half-skin rebuild trigger.
 #include <catch2/catch.hpp>
@@ -75,9 +75,9 @@ TEST_CASE("broadphase finds exactly the brute-force pairs in random polydisperse
 TEST_CASE("broadphase is exact for clustered layouts and for a few balls far apart", "[broadphase][unit]") {
   std::mt19937_64 rng(11);
   Layout l;
-  // Five tight clusters (many balls per voxel) at random centres, plus isolated balls
-  // 1 km apart: a dense grid over that extent would need ~10^18 voxels, so finishing at all
-  // shows that the grid stores occupied voxels only.
+  // Five tight clusters (many balls per cell) at random centres, plus isolated balls
+  // 1 km apart: a dense grid over that extent would need ~10^18 cells, so finishing at all
+  // shows that only occupied cells are stored.
   for (int k = 0; k < 5; ++k) {
     const Vec3 c{0.02 * unit(rng), 0.02 * unit(rng), 0.02 * unit(rng)};
     for (int p = 0; p < 300; ++p) {
@@ -118,6 +118,14 @@ TEST_CASE("broadphase rejects positions that are not finite", "[broadphase][unit
   l.x[3].y = std::nan("");
   gf::PairList pairs;
   CHECK_THROWS_AS(gf::find_candidate_pairs(l.x, l.r, 0.01e-3, pairs), std::runtime_error);
+}
+
+TEST_CASE("broadphase rejects balls spanning more than 2^30 cells along an axis", "[broadphase][unit]") {
+  // Cells of 2 * 0.1 mm + 0.01 mm: 1e6 m is about 4.8e9 cells, beyond the 32-bit cell coordinates.
+  Layout l = random_box(10, 1e-3, 0.1e-3, 1.0, 5);
+  l.x[7].z = 1e6;
+  gf::PairList pairs;
+  CHECK_THROWS_WITH(gf::find_candidate_pairs(l.x, l.r, 0.01e-3, pairs), Catch::Contains("more than 2^30"));
 }
 
 TEST_CASE("contact history survives a neighbour-list rebuild", "[broadphase][neighbours]") {

@@ -6,7 +6,7 @@ PACKAGES=(
   libeigen3-dev            # small dense linear algebra (stress tensors, fits, LM)
   libhwy-dev               # Google Highway: SIMD targets of the pair kernel, run-time dispatch
   libtbb-dev               # oneTBB: parallel kernels
-  libopenvdb-dev libboost-iostreams-dev  # sparse-grid broadphase (CMake module needs boost-iostreams)
+  libopenvdb-dev libboost-iostreams-dev  # mesh -> level set (CMake module needs boost-iostreams)
   catch2                   # unit and verification tests
   libbenchmark-dev         # Google Benchmark: kernel micro-benchmarks
   libtomlplusplus-dev      # scene files (TOML with line numbers in errors)

@@ -4,8 +4,9 @@
 // 3x3x3 cells around its own. Each ball gets a key (z, y, x cell, ball index) and the balls are
 // sorted by key; only occupied cells appear in the sorted list, so a few far-apart balls cost no
 // dense grid. With x the fastest-varying coordinate, the three cells x-1..x+1 of one (y, z) row
-// are one contiguous run of the sorted list: 9 binary searches find a cell's neighbourhood, and
-// its balls are read from sorted SoA copies of position and radius (no gather per cell).
+// are one contiguous run of the sorted list: two binary searches per row (18 per cell) find a
+// cell's neighbourhood, and its balls are read from sorted SoA copies of position and radius (no
+// gather per cell).
 // Threading: the keys and the sorted copies in parallel over balls; the sort is tbb::parallel_sort
 // over unique keys (a total order, so the result is the same whatever the schedule); the search
 // in parallel over fixed blocks of cells, each block keeping its balls with their partners j > i
@@ -123,27 +124,35 @@ struct BlockPairs {
 };
 
 // For every ball of the cell [begin, end) of the sorted list, appends it and its partners j > i
-// to `found`. The neighbourhood is 9 runs of the sorted list (rows x-1..x+1 at each y, z offset).
-// The test loop is branch-free (the partner is always written, the count advances only on a
-// hit), so it does not stall on mispredictions.
-void cell_pairs(size_t begin, size_t end, const SortedBalls& s, double skin, BlockPairs& found) {
+// to `found`. The neighbourhood is 9 runs of the sorted list (rows x-1..x+1 at each y, z offset),
+// in increasing key order: the 4 rows before the cell's own lie before `begin`, the 4 after it
+// after `end`, which narrows each binary search. The test loop is branch-free (the partner is
+// always written to `scratch`, the count advances only on a hit), so it does not stall on
+// mispredictions.
+void cell_pairs(size_t begin, size_t end, const SortedBalls& s, double skin, std::vector<uint32_t>& scratch,
+                BlockPairs& found) {
   const CellKey c = s.key[begin];
   const uint64_t cx = c.cell_x(), cy = c.high & 0xffffffffu, cz = c.high >> 32;
-  size_t row_begin[9], row_end[9], neighbourhood = 0;
+  const auto search = [&](size_t from, size_t to, const CellKey& key) {
+    return static_cast<size_t>(std::lower_bound(s.key.begin() + from, s.key.begin() + to, key) - s.key.begin());
+  };
+  constexpr int kOwnRow = 4;
+  size_t row_begin[9], row_end[9], neighbourhood = 0, from = 0;
   for (int row = 0; row < 9; ++row) {
     const uint64_t y = cy + row % 3 - 1, z = cz + row / 3 - 1;
-    row_begin[row] = std::lower_bound(s.key.begin(), s.key.end(), cell_key(cx - 1, y, z, 0)) - s.key.begin();
-    row_end[row] = std::lower_bound(s.key.begin() + row_begin[row], s.key.end(), cell_key(cx + 2, y, z, 0)) -
-                   s.key.begin();
+    const size_t to = row < kOwnRow ? begin : s.key.size();
+    if (row > kOwnRow) from = std::max(from, end);
+    row_begin[row] = search(from, row == kOwnRow ? begin : to, cell_key(cx - 1, y, z, 0));
+    row_end[row] = search(row == kOwnRow ? end : row_begin[row], to, cell_key(cx + 2, y, z, 0));
+    from = row_end[row];
     neighbourhood += row_end[row] - row_begin[row];
   }
+  if (scratch.size() < neighbourhood) scratch.resize(neighbourhood);
+  uint32_t* out = scratch.data();
   for (size_t k = begin; k != end; ++k) {
     const uint32_t i = s.key[k].ball();
     const Vec3 xi{s.x[k], s.y[k], s.z[k]};
     const double ri = s.r[k] + skin;
-    const size_t first = found.partners.size();
-    found.partners.resize(first + neighbourhood);
-    uint32_t* out = found.partners.data() + first;
     size_t count = 0;
     for (int row = 0; row < 9; ++row)
       for (size_t m = row_begin[row]; m != row_end[row]; ++m) {
@@ -153,9 +162,9 @@ void cell_pairs(size_t begin, size_t end, const SortedBalls& s, double skin, Blo
         out[count] = j;
         count += static_cast<size_t>(j > i) & static_cast<size_t>(norm2(d) < cut * cut);  // no branch
       }
-    found.partners.resize(first + count);
     found.ball.push_back(i);
     found.count.push_back(static_cast<uint32_t>(count));
+    found.partners.insert(found.partners.end(), out, out + count);
   }
 }
 
@@ -176,9 +185,10 @@ void find_candidate_pairs(std::span<const Vec3> position, std::span<const double
   constexpr size_t kCellsPerBlock = 64;  // fixed blocks: each has its own buffer
   std::vector<BlockPairs> found((cells + kCellsPerBlock - 1) / kCellsPerBlock);
   tbb::parallel_for(tbb::blocked_range<size_t>(0, found.size(), 1), [&](const auto& range) {
+    std::vector<uint32_t> scratch;  // one per task
     for (size_t b = range.begin(); b != range.end(); ++b)
       for (size_t c = b * kCellsPerBlock; c < std::min(cells, (b + 1) * kCellsPerBlock); ++c)
-        cell_pairs(cell[c], cell[c + 1], sorted, skin, found[b]);
+        cell_pairs(cell[c], cell[c + 1], sorted, skin, scratch, found[b]);
   });
   std::vector<uint32_t> start(n + 1, 0);  // partners per ball (a ball lies in one cell), prefix sum
   for (const BlockPairs& f : found)

@@ -4,14 +4,16 @@
 // 3x3x3 cells around its own. Each ball gets a key (z, y, x cell, ball index) and the balls are
 // sorted by key; only occupied cells appear in the sorted list, so a few far-apart balls cost no
 // dense grid. With x the fastest-varying coordinate, the three cells x-1..x+1 of one (y, z) row
-// are one contiguous run of the sorted list: two binary searches per row (18 per cell) find a
-// cell's neighbourhood, and its balls are read from sorted SoA copies of position and radius (no
-// gather per cell).
+// are one contiguous run of the sorted list, found by binary search, and the balls are read from
+// sorted SoA copies of position and radius (no gather per cell). Each pair is tested once, by
+// the ball that comes first in the sorted list (a half shell: the rest of its own row and the
+// 4 rows after it), with the arithmetic of the pair in index order.
 // Threading: the keys and the sorted copies in parallel over balls; the sort is tbb::parallel_sort
 // over unique keys (a total order, so the result is the same whatever the schedule); the search
-// in parallel over fixed blocks of cells, each block keeping its balls with their partners j > i
-// (one writer per buffer). A prefix sum of the counts then places each ball's run in the output,
-// where it is sorted, giving the (i, j) order whatever the cell order or thread schedule.
+// in parallel over fixed blocks of cells, each block keeping its own pairs (one writer per
+// buffer). A serial counting sort by the lower index, in block order, then places each pair in
+// its ball's run, and each run is sorted (in parallel over balls), giving the (i, j) order
+// whatever the cell order or thread schedule.
 #include "kernels/broadphase.hpp"
 
 #include <algorithm>
@@ -117,54 +119,51 @@ std::vector<size_t> cell_starts(const std::vector<CellKey>& key) {
   return start;
 }
 
-// One block of cells' balls as the search met them, each with its partner count, and all their
-// partners in the same order.
-struct BlockPairs {
-  std::vector<uint32_t> ball, count, partners;
-};
+// The pairs one block of cells found, each as (lower index << 32) | higher index.
+using BlockPairs = std::vector<uint64_t>;
 
-// For every ball of the cell [begin, end) of the sorted list, appends it and its partners j > i
-// to `found`. The neighbourhood is 9 runs of the sorted list (rows x-1..x+1 at each y, z offset),
-// in increasing key order: the 4 rows before the cell's own lie before `begin`, the 4 after it
-// after `end`, which narrows each binary search. The test loop is branch-free (the partner is
-// always written to `scratch`, the count advances only on a hit), so it does not stall on
-// mispredictions.
-void cell_pairs(size_t begin, size_t end, const SortedBalls& s, double skin, std::vector<uint32_t>& scratch,
+// For every ball of the cell [begin, end) of the sorted list, appends to `found` its pairs with
+// the balls after it in the sorted list (a half shell: each pair is met once, from the ball
+// that comes first). Those lie in the cell's own row (x-1..x+1) after the ball and in the 4 rows
+// after it (y+1 at z, then y-1..y+1 at z+1), each a run of the sorted list found by binary
+// search; the 4 rows before the own row come before the cell in the sorted list. The distance
+// test is the one of the pair in index order (R_lower + skin + R_higher, the difference of the
+// positions in either sign has the same square), so it does not depend on which ball met the
+// pair. The test loop is branch-free (the pair is always written to `scratch`, the count
+// advances only on a hit), so it does not stall on mispredictions.
+void cell_pairs(size_t begin, size_t end, const SortedBalls& s, double skin, std::vector<uint64_t>& scratch,
                 BlockPairs& found) {
   const CellKey c = s.key[begin];
   const uint64_t cx = c.cell_x(), cy = c.high & 0xffffffffu, cz = c.high >> 32;
-  const auto search = [&](size_t from, size_t to, const CellKey& key) {
-    return static_cast<size_t>(std::lower_bound(s.key.begin() + from, s.key.begin() + to, key) - s.key.begin());
+  const auto search = [&](size_t from, const CellKey& key) {
+    return static_cast<size_t>(std::lower_bound(s.key.begin() + from, s.key.end(), key) - s.key.begin());
   };
-  constexpr int kOwnRow = 4;
-  size_t row_begin[9], row_end[9], neighbourhood = 0, from = 0;
-  for (int row = 0; row < 9; ++row) {
-    const uint64_t y = cy + row % 3 - 1, z = cz + row / 3 - 1;
-    const size_t to = row < kOwnRow ? begin : s.key.size();
-    if (row > kOwnRow) from = std::max(from, end);
-    row_begin[row] = search(from, row == kOwnRow ? begin : to, cell_key(cx - 1, y, z, 0));
-    row_end[row] = search(row == kOwnRow ? end : row_begin[row], to, cell_key(cx + 2, y, z, 0));
-    from = row_end[row];
+  constexpr int kOwnRow = 4, kRows = 9 - kOwnRow;  // rows 4..8 of the 3x3 (y, z) offsets
+  size_t row_begin[kRows], row_end[kRows], neighbourhood = 0;
+  for (int row = 0; row < kRows; ++row) {
+    const int offset = kOwnRow + row;
+    const uint64_t y = cy + offset % 3 - 1, z = cz + offset / 3 - 1;
+    row_begin[row] = row == 0 ? begin : search(row_end[row - 1], cell_key(cx - 1, y, z, 0));
+    row_end[row] = search(row == 0 ? end : row_begin[row], cell_key(cx + 2, y, z, 0));
     neighbourhood += row_end[row] - row_begin[row];
   }
   if (scratch.size() < neighbourhood) scratch.resize(neighbourhood);
-  uint32_t* out = scratch.data();
+  uint64_t* out = scratch.data();
   for (size_t k = begin; k != end; ++k) {
     const uint32_t i = s.key[k].ball();
     const Vec3 xi{s.x[k], s.y[k], s.z[k]};
-    const double ri = s.r[k] + skin;
+    const double ri = s.r[k];
     size_t count = 0;
-    for (int row = 0; row < 9; ++row)
-      for (size_t m = row_begin[row]; m != row_end[row]; ++m) {
+    for (int row = 0; row < kRows; ++row)
+      for (size_t m = row == 0 ? k + 1 : row_begin[row]; m != row_end[row]; ++m) {
         const uint32_t j = s.key[m].ball();
         const Vec3 d{s.x[m] - xi.x, s.y[m] - xi.y, s.z[m] - xi.z};
-        const double cut = ri + s.r[m];  // R_i + skin + R_j
-        out[count] = j;
-        count += static_cast<size_t>(j > i) & static_cast<size_t>(norm2(d) < cut * cut);  // no branch
+        const bool i_lower = i < j;
+        const double cut = ((i_lower ? ri : s.r[m]) + skin) + (i_lower ? s.r[m] : ri);  // R_lo + skin + R_hi
+        out[count] = (uint64_t{std::min(i, j)} << 32) | std::max(i, j);
+        count += static_cast<size_t>(norm2(d) < cut * cut);  // no branch
       }
-    found.ball.push_back(i);
-    found.count.push_back(static_cast<uint32_t>(count));
-    found.partners.insert(found.partners.end(), out, out + count);
+    found.insert(found.end(), out, out + count);
   }
 }
 
@@ -185,30 +184,28 @@ void find_candidate_pairs(std::span<const Vec3> position, std::span<const double
   constexpr size_t kCellsPerBlock = 64;  // fixed blocks: each has its own buffer
   std::vector<BlockPairs> found((cells + kCellsPerBlock - 1) / kCellsPerBlock);
   tbb::parallel_for(tbb::blocked_range<size_t>(0, found.size(), 1), [&](const auto& range) {
-    std::vector<uint32_t> scratch;  // one per task
+    std::vector<uint64_t> scratch;  // one per task
     for (size_t b = range.begin(); b != range.end(); ++b)
       for (size_t c = b * kCellsPerBlock; c < std::min(cells, (b + 1) * kCellsPerBlock); ++c)
         cell_pairs(cell[c], cell[c + 1], sorted, skin, scratch, found[b]);
   });
-  std::vector<uint32_t> start(n + 1, 0);  // partners per ball (a ball lies in one cell), prefix sum
+  // a counting sort by the lower index (serial, in block order): pairs per ball, prefix sum,
+  // then each pair's higher index into its lower ball's run
+  std::vector<uint32_t> start(n + 1, 0);
   for (const BlockPairs& f : found)
-    for (size_t k = 0; k < f.ball.size(); ++k) start[f.ball[k] + 1] = f.count[k];
+    for (const uint64_t pair : f) ++start[(pair >> 32) + 1];
   for (size_t p = 0; p < n; ++p) start[p + 1] += start[p];
   out.i.resize(start[n]);
   out.j.resize(start[n]);
+  std::vector<uint32_t> next(start.begin(), start.end() - 1);
+  for (const BlockPairs& f : found)
+    for (const uint64_t pair : f) out.j[next[pair >> 32]++] = static_cast<uint32_t>(pair);
   // each ball's run [start[i], start[i+1]), sorted so that the order is (i, j) whatever the
   // cell order
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, found.size(), 1), [&](const auto& range) {
-    for (size_t b = range.begin(); b != range.end(); ++b) {
-      const BlockPairs& f = found[b];
-      const uint32_t* partners = f.partners.data();
-      for (size_t k = 0; k < f.ball.size(); ++k) {
-        const uint32_t i = f.ball[k];
-        std::fill(out.i.begin() + start[i], out.i.begin() + start[i + 1], i);
-        std::copy(partners, partners + f.count[k], out.j.begin() + start[i]);
-        std::sort(out.j.begin() + start[i], out.j.begin() + start[i + 1]);
-        partners += f.count[k];
-      }
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 1024), [&](const auto& range) {
+    for (size_t i = range.begin(); i != range.end(); ++i) {
+      std::fill(out.i.begin() + start[i], out.i.begin() + start[i + 1], static_cast<uint32_t>(i));
+      std::sort(out.j.begin() + start[i], out.j.begin() + start[i + 1]);
     }
   });
 }

@@ -39,7 +39,9 @@ struct CellKey {
   bool operator<(const CellKey& o) const { return high < o.high || (high == o.high && low < o.low); }
 };
 
-CellKey cell_key(uint64_t cx, uint64_t cy, uint64_t cz, uint32_t ball) { return {(cz << 32) | cy, (cx << 32) | ball}; }
+CellKey cell_key(uint64_t cx, uint64_t cy, uint64_t cz, uint32_t ball) {
+  return {(cz << 32) | cy, (cx << 32) | ball};
+}
 
 // The cell grid: its minimum corner and cell edge.
 struct CellGrid {

@@ -21,7 +21,8 @@ struct PairList {
 };
 
 // Throws std::runtime_error naming the row if a position is not finite, or if the balls span
-// more than 2^30 grid cells (2 R_max + skin each) along an axis. `out` is overwritten (its capacity is reused).
+// more than 2^30 grid cells (2 R_max + skin each) along an axis. `out` is overwritten (its
+// capacity is reused).
 void find_candidate_pairs(std::span<const Vec3> position, std::span<const double> radius, double skin,
                           PairList& out);
 

@@ -95,10 +95,10 @@ TriangleMesh read_ascii_stl(const std::filesystem::path& file, const std::string
       mesh.triangles.push_back({weld.add(loop[0]), weld.add(loop[1]), weld.add(loop[2])});
       in_facet = false;
     } else {
-      fail(file,
-           "unexpected '" + word +
-               "' (ascii STL: solid, facet, outer loop, vertex, endloop, endfacet, endsolid)",
-           lineno);
+      fail(
+          file,  // the word is not repeated: the file may be anything (a secret, a binary)
+          "not an ascii STL keyword (expected solid, facet, outer loop, vertex, endloop, endfacet, endsolid)",
+          lineno);
     }
   }
   if (in_facet) fail(file, "file ends inside a facet", lineno);
@@ -116,10 +116,12 @@ uint32_t obj_index(const std::filesystem::path& file, const std::string& corner,
   } catch (const std::exception&) {
     used = 0;
   }
-  if (used == 0 || used != head.size()) fail(file, "bad face index '" + corner + "'", lineno);
+  if (used == 0 || used != head.size())
+    fail(file, "a face corner that is not an integer vertex index (expected i, i/t, i//n or i/t/n)", lineno);
   const long long idx = i > 0 ? i - 1 : static_cast<long long>(nverts) + i;
   if (i == 0 || idx < 0 || idx >= static_cast<long long>(nverts))
-    fail(file, "face index " + head + " out of range (" + std::to_string(nverts) + " vertices so far)",
+    fail(file,
+         "face index " + std::to_string(i) + " out of range (" + std::to_string(nverts) + " vertices so far)",
          lineno);
   return static_cast<uint32_t>(idx);
 }
@@ -149,7 +151,9 @@ TriangleMesh read_obj(const std::filesystem::path& file, const std::string& text
       for (size_t k = 1; k + 1 < poly.size(); ++k) mesh.triangles.push_back({poly[0], poly[k], poly[k + 1]});
     } else if (word != "vn" && word != "vt" && word != "o" && word != "g" && word != "s" &&
                word != "usemtl" && word != "mtllib") {
-      fail(file, "unsupported OBJ statement '" + word + "' (expected v, f, or vn/vt/o/g/s/usemtl/mtllib)",
+      fail(file,  // the word is not repeated: the file may be anything (a secret, a binary)
+           "not a supported OBJ statement (expected v, f, or vn/vt/o/g/s/usemtl/mtllib; points, lines, "
+           "curves and surfaces are not read)",
            lineno);
     }
   }

@@ -8,6 +8,7 @@
 
 #include <sys/wait.h>
 
+#include <cctype>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -20,6 +21,7 @@
 #include "scenes/mesh_level_set.hpp"
 #include "scenes/scene_file.hpp"
 #include "scenes/specimen_builder.hpp"
+#include "scenes/triangle_mesh.hpp"
 #include "tools/calibration/calibration_targets.hpp"
 #include "tools/calibration/measured_data.hpp"
 #include "tools/studies/study.hpp"
@@ -115,6 +117,14 @@ std::string mesh_error(const std::string& name, const std::string& obj) {
     return e.what();
   }
   return "(no error)";
+}
+
+// dataset.toml of one test whose curve and specimen height are the given TOML values (its
+// height on line 11).
+std::string one_test_dataset(const std::string& curve, const std::string& height_mm) {
+  return "[dataset]\nname = \"x\"\n[[test]]\nid = \"r1\"\nkind = \"ucs\"\ncurve = " + curve +
+         "\nplaten_speed_m_s = 1\ntemperature_c = 20\n[test.specimen]\nshape = \"cylinder\"\nheight_mm = " +
+         height_mm + "\ndiameter_mm = 10\n";
 }
 
 }  // namespace
@@ -347,10 +357,7 @@ TEST_CASE("input: a curve path's file is never echoed", "[unit][input][measured]
   const fs::path dir = scratch("echo_dataset");
   fs::create_directories(dir);
   std::ofstream(dir / "secret.txt") << "SECRET-TOKEN-1234\n";
-  std::ofstream(dir / "dataset.toml")
-      << "[dataset]\nname = \"x\"\n[[test]]\nid = \"r1\"\nkind = \"ucs\"\n"
-         "curve = \"secret.txt\"\nplaten_speed_m_s = 1\ntemperature_c = 20\n"
-         "[test.specimen]\nshape = \"cylinder\"\nheight_mm = 20\ndiameter_mm = 10\n";
+  std::ofstream(dir / "dataset.toml") << one_test_dataset("\"secret.txt\"", "20");
   try {
     gf::read_measured_dataset(dir);
     FAIL("accepted a curve that is no CSV");
@@ -362,6 +369,65 @@ TEST_CASE("input: a curve path's file is never echoed", "[unit][input][measured]
   std::ofstream(dir / "secret.txt", std::ios::trunc) << "axial_strain,axial_stress_mpa\n0,0\n0.1,SECRET\n";
   CHECK_THROWS_WITH(gf::read_measured_dataset(dir),
                     Catch::Contains("secret.txt:3") && !Catch::Contains("SECRET"));
+}
+
+TEST_CASE("input: the content of a mesh or targets or data-set file is never echoed", "[unit][input][mesh]") {
+  // Before: "unsupported OBJ statement 'TOKEN-1234'", "bad face index 'TOKEN-1234'", ascii STL
+  // "unexpected 'token-1234'", nlohmann's "last read: '"TOKEN-1234...'" and "got "TOKEN-1234""
+  // printed bytes of whatever file was given as a mesh or targets (a binary, a secret): up to a
+  // whole line or string. The errors name the file and line and what was expected instead.
+  const auto echoes = [](const std::string& message) {
+    std::string lower = message;
+    for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return lower.find("token") != std::string::npos || message.find("ELF") != std::string::npos;
+  };
+  const auto mesh_error_of = [](const std::string& bytes, const std::string& name) -> std::string {
+    try {
+      gf::parse_triangle_mesh(bytes, name);
+    } catch (const gf::MeshFileError& e) {
+      return e.what();
+    }
+    return "(no error)";
+  };
+  std::string e = mesh_error_of("# a comment\nTOKEN-1234 and the rest of the line\n", "m.obj");
+  CHECK_THAT(e, Catch::Contains("'m.obj', line 2") && Catch::Contains("not a supported OBJ statement"));
+  CHECK_FALSE(echoes(e));
+  e = mesh_error_of(std::string("\x7f"
+                                "ELF\x02\x01\x01\0\0",
+                                10),
+                    "m.obj");
+  CHECK_THAT(e, Catch::Contains("'m.obj', line 1"));
+  CHECK_FALSE(echoes(e));
+  e = mesh_error_of("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 TOKEN-1234\n", "m.obj");
+  CHECK_THAT(e, Catch::Contains("'m.obj', line 4") && Catch::Contains("vertex index"));
+  CHECK_FALSE(echoes(e));
+  e = mesh_error_of("solid s\n  TOKEN-1234\n", "m.stl");
+  CHECK_THAT(e, Catch::Contains("'m.stl', line 2") && Catch::Contains("not an ascii STL keyword"));
+  CHECK_FALSE(echoes(e));
+  const auto targets_error_of = [](const std::string& name, const std::string& text) -> std::string {
+    try {
+      gf::read_calibration_targets(write(name, text));
+    } catch (const gf::DataError& e) {
+      return e.what();
+    }
+    return "(no error)";
+  };
+  e = targets_error_of("t1.json", "{\"peak_mpa\": 15,\n \"modulus_mpa\": \"TOKEN-1234 and more\n\"}");
+  CHECK_THAT(e, Catch::Contains("t1.json:2: JSON syntax error"));
+  CHECK_FALSE(echoes(e));
+  e = targets_error_of("t2.json", "{\"modulus_mpa\": \"TOKEN-1234\", \"peak_mpa\": 15}");
+  CHECK_THAT(e, Catch::Contains("t2.json: key 'modulus_mpa': expected a number, got a JSON string"));
+  CHECK_FALSE(echoes(e));
+  const fs::path dir = scratch("echo_dataset_value");
+  fs::create_directories(dir);
+  std::ofstream(dir / "dataset.toml") << one_test_dataset("\"c.csv\"", "\"TOKEN-1234\"");
+  try {
+    gf::read_measured_dataset(dir);
+    FAIL("accepted a height that is a string");
+  } catch (const gf::DataError& x) {
+    CHECK_THAT(x.what(), Catch::Contains("dataset.toml:11") && Catch::Contains("got a string"));
+    CHECK_FALSE(echoes(x.what()));
+  }
 }
 
 namespace {

@@ -207,8 +207,8 @@ TEST_CASE("bad mesh files are rejected with the file named", "[mesh][errors]") {
   std::string bad = ascii_stl(cube);
   bad.replace(bad.find("vertex"), 6, "vertx");
   write_text(scratch("typo.stl"), bad);
-  CHECK_THAT(error_of(scratch("typo.stl")),
-             Catch::Contains("typo.stl', line 4") && Catch::Contains("'vertx'"));
+  CHECK_THAT(error_of(scratch("typo.stl")),  // the line, not its word (the file may be anything)
+             Catch::Contains("typo.stl', line 4") && Catch::Contains("not an ascii STL keyword"));
   std::string trunc = binary_stl(cube);
   trunc.resize(trunc.size() - 10);
   trunc[0] = 'x';  // not "solid": must be binary, and the size is wrong

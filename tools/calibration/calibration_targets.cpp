@@ -4,6 +4,7 @@
 #include <toml++/toml.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 #include <sstream>
@@ -131,21 +132,28 @@ CalibrationTargets from_toml(const std::filesystem::path& file, const toml::tabl
   return out;
 }
 
+// The parser's own messages are not repeated: they quote what they last read, up to a whole
+// string of the file (which may be anything: a secret, a binary); its line is told instead.
 CalibrationTargets from_json(const std::filesystem::path& file) {
+  const std::string text = read_text(file, "a JSON targets file");
+  const char* const expected = "expected a JSON object {\"modulus_mpa\": ..., \"peak_mpa\": ...}";
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(read_text(file, "a JSON targets file"));
+    j = nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
-    fail(file, 0, std::string("JSON syntax: ") + e.what());
-  } catch (const nlohmann::json::exception& e) {  // e.g. a number beyond the double range (1e999)
-    fail(file, 0, std::string("JSON: ") + e.what());
+    const size_t at = std::min<size_t>(e.byte > 0 ? e.byte - 1 : 0, text.size());
+    const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n');
+    fail(file, static_cast<int>(line), std::string("JSON syntax error (") + expected + ")");
+  } catch (const nlohmann::json::exception&) {  // a number beyond the double range (1e999)
+    fail(file, 0, "JSON: a number beyond the double range (expected finite numbers)");
   }
-  if (!j.is_object()) fail(file, 0, "expected a JSON object {\"modulus_mpa\": ..., \"peak_mpa\": ...}");
+  if (!j.is_object()) fail(file, 0, expected);
   CalibrationTargets out;
   for (const auto& [key, v] : j.items()) {
     if (!kKeys.count(key))
       fail(file, 0, "unknown key '" + key + "' (allowed: modulus_mpa, poisson, peak_mpa)");
-    if (!v.is_number()) fail(file, 0, "key '" + key + "': expected a number, got " + v.dump());
+    if (!v.is_number())
+      fail(file, 0, "key '" + key + "': expected a number, got a JSON " + std::string(v.type_name()));
     const double raw = v.get<double>();
     const double x = target_value(file, 0, key, raw);
     set_target(out, key, x);

@@ -72,8 +72,11 @@ class StrictTable {
     return n->as_table();
   }
   [[noreturn]] void wrong(const toml::node& n, const char* key, const std::string& expected) const {
-    std::ostringstream got;
-    n.visit([&](auto&& v) { got << v; });
+    std::ostringstream got;  // a number or boolean as it is; of anything else its type, not its text
+    if (n.is_number() || n.is_boolean())
+      n.visit([&](auto&& v) { got << v; });
+    else
+      got << "a " << n.type();
     fail(file_, line_of(n), where_ + ": key '" + key + "': expected " + expected + ", got " + got.str());
   }
   [[noreturn]] void missing(const char* key, const std::string& expected) const {

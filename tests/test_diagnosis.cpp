@@ -340,8 +340,10 @@ std::string text_of(const std::filesystem::path& file) {
 }
 
 // A control data set: tiny-scene DEM curves of two heights at two labelled platen speeds (the
-// baseline is rate-independent), packings other than the diagnosis's, 1 % noise on the stress.
-void write_control_dataset(const std::filesystem::path& dir, const SceneDescription& scene) {
+// baseline is rate-independent), packings other than the diagnosis's, 1 % noise on the stress;
+// the four tests labelled at `temperatures_c` (the baseline does not depend on them either).
+void write_control_dataset(const std::filesystem::path& dir, const SceneDescription& scene,
+                           const std::array<double, 4>& temperatures_c = {-40, -40, -40, -40}) {
   std::filesystem::create_directories(dir);
   Simulator sim(RunCache(dir / "generator-cache"), 2);
   std::vector<SimulationRequest> runs;
@@ -368,8 +370,9 @@ void write_control_dataset(const std::filesystem::path& dir, const SceneDescript
       csv << c.strain[i] << ',' << c.stress[i] * 1e-6 + noise(rng) << '\n';
     toml << "\n[[test]]\nid = \"" << id << "\"\nkind = \"ucs\"\ncurve = \"" << id
          << ".csv\"\nplaten_speed_m_s = " << (k % 2 ? 5.7e-3 : 5.7e-4)
-         << "\ntemperature_c = -40\n[test.specimen]\nshape = \"hex_prism\"\nheight_mm = "
-         << heights[k / 2] * 1e3 << "\nside_mm = " << scene.grain.side * 1e3 << "\n";
+         << "\ntemperature_c = " << temperatures_c[static_cast<size_t>(k)]
+         << "\n[test.specimen]\nshape = \"hex_prism\"\nheight_mm = " << heights[k / 2] * 1e3
+         << "\nside_mm = " << scene.grain.side * 1e3 << "\n";
   }
   std::filesystem::remove_all(dir / "generator-cache");
 }
@@ -430,5 +433,44 @@ TEST_CASE("grainfrac diagnose: a small control end to end with its outputs and a
         j["simulations"]["run"].get<size_t>() + j["simulations"]["cached"].get<size_t>());
   CHECK(again["candidates"] == j["candidates"]);
   CHECK(again["baseline"]["per_test"] == j["baseline"]["per_test"]);
+  std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("grainfrac diagnose: a cause whose scene keys are refused says which key and why",
+          "[diagnosis][cli][e2e]") {
+  // t4 at -265 C against the mean -96.25 C: the nominal Arrhenius shift (Ea = 100 kJ/mol) is
+  // log10 a_T = (Ea / (R ln 10)) (1 / 8.15 K - 1 / 176.9 K) = 611, beyond the scene parser's
+  // |log10 a_T| <= 300, so [extensions.temperature] is refused at t4 (and only there).
+  // Before: only the first test's conditions were tried (t1 passed, and the direct runs of a
+  // named temperature cause would have thrown at t4), and a refusal was reported as "the scene
+  // keys of ... are not in this build" without the parser's reason.
+  const auto dir = gf::test::scratch_root() / "grainfrac_test_diagnose_refused";
+  std::filesystem::remove_all(dir);
+  const SceneDescription scene = tiny_scene();
+  write_control_dataset(dir / "data", scene, {-40, -40, -40, -265});
+  std::ofstream(dir / "tiny.toml") << write_scene(scene);
+  REQUIRE(run_command("-t 2 diagnose " + (dir / "data").string() + " --out " + (dir / "out").string() +
+                          " --scene " + (dir / "tiny.toml").string() + " --balls 250 --seeds 2",
+                      dir / "log.txt") == 0);
+  const nlohmann::json j = nlohmann::json::parse(text_of(dir / "out" / "diagnosis.json"));
+  nlohmann::json temperature;
+  for (const auto& c : j["candidates"])
+    if (c["cause"] == "temperature_dependence") temperature = c;
+  INFO(temperature.dump(1));
+  REQUIRE(temperature.is_object());
+  CHECK(temperature["identifiable"] == true);
+  CHECK(temperature["simulable"] == false);
+  const std::string why = temperature["simulable_reason"].get<std::string>();
+  CHECK_THAT(why, Catch::Contains("at test 't4'") &&
+                      Catch::Contains("extensions.temperature.temperature_c") &&
+                      Catch::Contains("expected a WLF shift |log10 a_T| <= 300"));
+  for (const auto& c : j["candidates"])
+    if (c["cause"] != "temperature_dependence") CHECK(c["simulable"] == true);
+  std::string cell;  // the reason as report.md's table cell has it ('|' escaped)
+  for (char c : why) cell += c == '|' ? std::string("\\|") : std::string(1, c);
+  const std::string report = text_of(dir / "out" / "report.md");
+  CHECK_THAT(report, Catch::Contains("the scene refuses the keys of " +
+                                     temperature["extension"].get<std::string>() + " " + cell) &&
+                         !Catch::Contains("in this build"));
   std::filesystem::remove_all(dir);
 }

@@ -242,24 +242,24 @@ DiagnosisResult diagnose(const DiagnosisOptions& o) {
     r.extension = c->extension();
     r.identifiable = c->identifiable(dc);
     r.signature = c->signature(R.discrepancies);
-    try {
-      with_scene_keys(requests.front().run, c->scene_keys(
-                                                [&] {
-                                                  std::vector<double> p;
-                                                  for (const auto& q : c->parameters(R.discrepancies, refs))
-                                                    p.push_back(q.upper);
-                                                  return p;
-                                                }(),
-                                                conditions.front(), refs, 1));
-      r.simulable = true;
-    } catch (const SceneError& e) {
-      r.simulable_reason = e.what();
-    }
     r.parameters = c->parameters(R.discrepancies, refs);
+    // The keys at the parameters' upper bounds, at every test's conditions as the direct runs set
+    // them: the parser's message names the key and what was expected (e.g. a temperature whose
+    // WLF shift is beyond |log10 a_T| <= 300).
+    std::vector<double> upper;
+    for (const auto& q : r.parameters) upper.push_back(q.upper);
+    for (size_t k = 0; k < tests.size() && r.simulable_reason.empty(); ++k) {
+      try {
+        with_scene_keys(requests.front().run, c->scene_keys(upper, conditions[k], refs, 1));
+      } catch (const SceneError& e) {
+        r.simulable_reason = "at test '" + data.tests[k].id + "': " + e.what();
+      }
+    }
+    r.simulable = r.simulable_reason.empty();
     if (!r.identifiable.yes)
       r.reason = "not identifiable: " + r.identifiable.reason;
     else if (c->shape_cause() && !r.simulable)
-      r.reason = "not simulated: the scene keys of " + r.extension + " are not in this build";
+      r.reason = "not simulated: the scene refuses the keys of " + r.extension + " " + r.simulable_reason;
     else if (c->shape_cause() && !r.signature.yes)
       r.reason = "not simulated: its signature is not in the data (" + r.signature.reason + ")";
     if (r.reason.empty() && c->shape_cause()) to_grid.push_back(c.get());
@@ -425,11 +425,10 @@ DiagnosisResult diagnose(const DiagnosisOptions& o) {
     R.gain_before = rms(base_direct_err);
     R.gain_after = R.cause == "none" ? R.gain_before : rms(ext_direct_err);
   } else {
-    R.gain_route = "similarity surrogate (the extension's scene keys are not in this build)";
-    R.extended_route = "surrogate: " + R.extended.extension +
-                       " is not in this build, so the extended curves are the "
-                       "similarity surrogate's prediction (" +
-                       named_report->simulable_reason + ")";
+    R.gain_route = "similarity surrogate (the scene refuses the extension's keys)";
+    R.extended_route = "surrogate: the scene refuses the keys of " + R.extended.extension + " " +
+                       named_report->simulable_reason +
+                       ", so the extended curves are the similarity surrogate's prediction";
     R.gain_before = rms(base_err);
     R.gain_after = rms(ext_err);
   }

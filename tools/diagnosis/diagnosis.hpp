@@ -21,7 +21,7 @@
 // 6. Candidates: every cause of cause.hpp. A cause whose defining condition does not vary is
 //    not identifiable and costs nothing. A scaling cause is fitted through the surrogate. A
 //    shape cause is simulated on its grid (every geometry and seed) only when it is
-//    identifiable, its scene keys exist in this build and its signature is in the data (a
+//    identifiable, the scene takes its keys at every test and its signature is in the data (a
 //    cause without its signature can never be named, so its grid would be spent for nothing).
 //    Each is fitted on the calibration folds and scored on the held-out tests.
 // 7. Naming: the best-scoring cause that is identifiable and whose signature is significant,
@@ -29,9 +29,10 @@
 //    and the error it explains, sqrt(before^2 - after^2), exceeds the noise floor
 //    sqrt(noise^2 + seed^2 / K), the scatter of a mean over K packings; otherwise `none`.
 // 8. Direct runs: every held-out test is simulated with its fold's baseline parameters, and
-//    with the named cause's when the build has its keys (K seeds each); the gain is taken
-//    from these direct runs and must confirm the naming; where the keys are missing the
-//    extended curves and the gain are the surrogate's, and the outputs say so.
+//    with the named cause's when the scene takes its keys (K seeds each); the gain is taken
+//    from these direct runs and must confirm the naming; where the scene refuses them (a
+//    scaling cause, e.g. a WLF shift beyond the parser's bound at some test) the extended
+//    curves and the gain are the surrogate's, and the outputs say so with the parser's reason.
 // Simulations are cached under OUT_DIR/cache (run_cache.hpp): a second run, or one after an
 // interruption, reruns nothing that finished.
 #pragma once

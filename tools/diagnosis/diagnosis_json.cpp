@@ -109,6 +109,7 @@ nlohmann::json diagnosis_json(const DiagnosisResult& r) {
                           {"signature", c.signature.yes},
                           {"signature_text", c.signature.reason},
                           {"simulable", c.simulable},
+                          {"simulable_reason", c.simulable_reason},
                           {"fitted", c.fitted},
                           {"reason", c.reason},
                           {"params", params_json(r, c, false)},

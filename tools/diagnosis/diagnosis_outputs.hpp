@@ -19,7 +19,8 @@
 //   discrepancy_analysis: every (feature, condition) analysed, same keys plus significant
 //   candidates: every cause, the fitted ones by score (best first), then those not fitted
 //             [{cause, extension, identifiable, identifiability_reason, signature,
-//             signature_text, simulable, fitted, reason, params {modulus_factor,
+//             signature_text, simulable, simulable_reason (why the scene refuses its keys, or
+//             ""), fitted, reason, params {modulus_factor,
 //             strength_factor, <cause parameters>}, params_sd, fit_rmse_mpa, heldout_rmse_mpa,
 //             score, gain_relative}] (not fitted: params {}, the baseline's RMSEs and score)
 //   cause, naming (the sentence that decided it)

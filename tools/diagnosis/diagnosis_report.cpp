@@ -31,6 +31,13 @@ std::string file_safe(const std::string& s) {
   return out;
 }
 
+// Text for a markdown table cell: a '|' (the parser's |log10 a_T|, say) would end the cell.
+std::string table_cell(const std::string& s) {
+  std::string out;
+  for (char c : s) out += c == '|' ? std::string("\\|") : c == '\n' ? std::string(" ") : std::string(1, c);
+  return out;
+}
+
 PlotSeries curve_series(const std::string& title, const LabCurve& c, const std::string& style,
                         const std::string& colour) {
   PlotSeries s{title, {}, {}, style, colour, false};
@@ -231,11 +238,13 @@ std::string diagnosis_report(const DiagnosisResult& r, const std::filesystem::pa
        << (c.fitted ? params_text(r, c) : std::string("-"))
        << fmt(" | %.3f | %.3f | %+.1f %% | ", c.score.heldout_rmse * 1e-6, c.score.score * 1e-6,
               100.0 * c.gain)
-       << (c.reason.empty() ? (c.cause == "none" ? std::string("the baseline") : c.signature.reason)
-                            : c.reason)
-       << (c.fitted && !c.simulable && c.cause != "none"
-               ? " (fitted through the surrogate; " + c.extension + " not in this build)"
-               : "")
+       << table_cell((c.reason.empty()
+                          ? (c.cause == "none" ? std::string("the baseline") : c.signature.reason)
+                          : c.reason) +
+                     (c.fitted && !c.simulable && c.cause != "none"
+                          ? " (fitted through the surrogate: the scene refuses the keys of " + c.extension +
+                                " " + c.simulable_reason + ")"
+                          : ""))
        << " |\n";
   md << "\nCriterion: " << r.criterion << ".\n\n";
   for (const auto& c : r.candidates)
@@ -285,11 +294,13 @@ std::string diagnosis_report(const DiagnosisResult& r, const std::filesystem::pa
       "the extension's WLF form C1 = %.2f, C2 = %.1f K.\n\n",
       r.split.kind.c_str(), r.references.strain_rate, r.references.temperature_c, kActivationEnergy * 1e-3,
       r.references.wlf_c1, r.references.wlf_c2_k);
-  md << "## Extensions\n\n| cause | scene keys | in this build |\n|---|---|---|\n";
+  md << "## Extensions\n\n| cause | scene keys | simulated directly |\n|---|---|---|\n";
   for (const auto& c : r.candidates)
     if (c.cause != "none")
       md << "| " << c.cause << " | " << c.extension << " | "
-         << (c.simulable ? std::string("yes") : "no: " + c.simulable_reason) << " |\n";
+         << (c.simulable ? std::string("yes")
+                         : table_cell("no: the scene refuses its keys " + c.simulable_reason))
+         << " |\n";
   md << fmt(
       "\n## Cost\n\n%zu simulations run, %zu read from the cache (%zu specimens packed); %.0f s of "
       "simulation, %.0f s wall time.\n",

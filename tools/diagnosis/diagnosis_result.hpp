@@ -14,8 +14,8 @@ namespace gf::diagnosis {
 struct CandidateReport {
   std::string cause, extension;
   Verdict identifiable, signature;
-  bool simulable = false;        // the build has its scene keys
-  std::string simulable_reason;  // the parser's message when it has not
+  bool simulable = false;        // the scene parser takes its keys at every test's conditions
+  std::string simulable_reason;  // else "at test 'ID': " and the parser's message (key, what was expected)
   bool fitted = false;           // fitted and scored (else: reason)
   std::string reason;            // why not fitted, or ""
   std::vector<CauseParameter> parameters;

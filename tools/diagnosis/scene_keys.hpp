@@ -1,9 +1,10 @@
 // scene_keys.hpp: how a cause writes its extension into a scene. A cause names scene-file keys
 // (scenes/README.md), e.g. [platens] friction or [extensions.rate] strength_log_slope; they are
 // set in the resolved scene text (write_scene) with toml++, tables created as needed, and the
-// text is parsed back by the scene parser, which checks every key like any scene file's. A key
-// this build does not know (an extension not implemented yet) makes the parser throw
-// SceneError: that is how the diagnosis learns whether a cause can be simulated directly.
+// text is parsed back by the scene parser, which checks every key like any scene file's. A value
+// it refuses (e.g. a temperature whose WLF shift is beyond |log10 a_T| <= 300) makes it throw
+// SceneError, naming the key and what was expected: a cause whose keys it refuses at some test
+// is not simulated directly.
 #pragma once
 #include <string>
 #include <vector>

@@ -45,6 +45,20 @@ bool straddles(const World& w, size_t b, const Vec3& p, const Vec3& n) {
   return (s1 < 0 && s2 > 0) || (s1 > 0 && s2 < 0);
 }
 
+// Balls 0 and 1 of radius R at a and b, kinematic (their velocities are prescribed), touching
+// and bonded; undamped, at a fixed dt, with the given Verlet skin (0: chosen from the radii).
+World bonded_kinematic_pair(const Vec3& a, const Vec3& b, double R, double dt, double skin) {
+  World w;
+  w.integration.local_damping = 0.0;
+  w.integration.fixed_dt = dt;
+  w.neighbours.skin = skin;
+  w.add_particle(a, R);
+  w.add_particle(b, R);
+  for (auto& f : w.particles.flags) f |= kParticleFixed;
+  REQUIRE(install_bonds(w, w.materials.bond, 1e-9) == 1);
+  return w;
+}
+
 std::set<size_t> defect_bonds(const World& w) {
   std::set<size_t> out;
   for (size_t b = 0; b < w.bonds.size(); ++b)
@@ -362,4 +376,82 @@ TEST_CASE("an open flaw carries no force where a closed one carries the replaced
     else
       CHECK(w.contacts.normal_force[0] == Approx(kA * d).epsilon(1e-6));  // d / R = 4e-4: linear
   }
+}
+
+TEST_CASE("a lone bond activated on a plane is released and its pair meets on the plane's normal",
+          "[joint][analytic]") {
+  // A and B are bonded touching along e, 40 deg from the joint normal z, and pulled 0.01 R
+  // apart: with a Verlet skin of 1e-15 m the pair has no contact row, the bond is a lone bond,
+  // in tension. Activated, it becomes a defect without a row: nothing takes its force over (an
+  // unbonded smooth joint across an open gap carries none, section 3.2), no crack is recorded.
+  // When B is pushed back past touching by delta, the neighbour list creates the pair's row:
+  // a smooth joint on the plane the scene gave, n_j = z (section 3.1), not on the pair's e, whose
+  // faces touch when the balls do: Fn = kn_sj delta (e . n_j), as for any new contact across
+  // the plane.
+  const double R = 0.25e-3, th = 40.0 * 3.14159265358979323846 / 180.0;
+  const Vec3 e{std::sin(th), 0, std::cos(th)};
+  World w = bonded_kinematic_pair(-R * e, R * e, R, 1e-7, 1e-15);
+  const uint32_t A = 0, B = 1;
+  const double v = 1.0;  // m/s: 0.01 R in 25 steps of 0.1 us
+  w.particles.velocity[B] = v * e;
+  test::run_steps(w, 25);
+  REQUIRE(w.neighbours.lone_bonds.size() == 1);
+  REQUIRE(w.bonds.normal_force[0] < 0.0);  // in tension
+  JointSpec s = plane({0, 0, 0}, {0, 0, 1}, 1.0, 1);
+  s.normal_stiffness = 1e12;
+  const JointActivation a = install_joint_planes(w, {s})[0];
+  REQUIRE(a.activated == 1);
+  CHECK(w.bonds.state[0] == BondState::None);
+  CHECK(w.bonds.normal_force[0] == 0.0);
+  CHECK(norm(w.bonds.shear_force[0]) == 0.0);
+  w.particles.velocity[B] = Vec3{};
+  step(w);
+  CHECK(w.contacts.size() == 0);
+  CHECK(norm(w.particles.force[B]) == 0.0);  // released, nothing across the gap
+  w.particles.velocity[B] = -v * e;          // back 0.01 R, then 0.05 R past touching
+  const int steps = 150;
+  test::run_steps(w, steps);
+  REQUIRE(w.contacts.size() == 1);
+  CHECK(w.contacts.i[0] == A);
+  CHECK(w.contacts.law[0] == ContactLaw::SmoothJoint);
+  CHECK(w.contacts.normal[0].z == 1.0);  // the plane's normal, oriented along B - A (x = y = 0)
+  CHECK(w.contacts.normal[0].x == 0.0);
+  const double delta = v * 1e-7 * (steps - 25);  // past touching
+  const double kn = 1e12 * 3.14159265358979323846 * R * R;
+  // delta / R = 0.05 and the row's u_ref is set from the positions of the step that created it:
+  // linear in delta up to the 1e-6 of the existing analytic new-contact test.
+  CHECK(w.contacts.normal_force[0] == Approx(kn * delta * std::cos(th)).epsilon(1e-6));
+  CHECK(w.cracks.empty());
+}
+
+TEST_CASE("a bond activated after its pair turned takes the plane's normal and its pair's force",
+          "[joint][analytic]") {
+  // A and B are bonded touching along z, then B is pushed in along e, 30 deg off z, and held:
+  // the pair's normal (the row's and the bond's history, shared) has turned away from the joint
+  // normal z. Activated, the smooth joint must lie on the plane the scene gave (n_j = z, section
+  // 3.1), not on the pair's current normal, and carry the compressive part along n_j of the
+  // force the pair transmitted (linear contact + bond) (section 3.3 step 3): at the same
+  // positions the next step gives Fn = F_before . n_j, F_before read off ball B's resultant.
+  const double R = 0.25e-3, th = 30.0 * 3.14159265358979323846 / 180.0;
+  const Vec3 e{std::sin(th), 0, std::cos(th)};
+  World w = bonded_kinematic_pair({0, 0, 0}, {0, 0, 2 * R}, R, 1e-8, 0.0);
+  const uint32_t A = 0, B = 1;
+  const double v = 1.0;  // m/s: 2e-3 R in 50 steps of 0.01 us, sheared and pressed
+  w.particles.velocity[B] = -v * e + Vec3{2 * v, 0, 0};
+  test::run_steps(w, 50);
+  w.particles.velocity[B] = Vec3{};
+  step(w);  // forces at rest
+  REQUIRE(w.contacts.size() == 1);
+  const Vec3 f_before = w.particles.force[B];
+  const Vec3 branch = w.particles.position[B] - w.particles.position[A];
+  REQUIRE(dot(f_before, branch) > 0.0);               // compressed
+  REQUIRE(std::fabs(w.contacts.normal[0].x) > 1e-4);  // the pair's normal has turned off z
+  const JointActivation a = install_joint_planes(w, {plane({0, 0, R}, {0, 0, 1}, 1.0, 1)})[0];
+  REQUIRE(a.activated == 1);
+  step(w);
+  CHECK(w.contacts.law[0] == ContactLaw::SmoothJoint);
+  CHECK(w.contacts.normal[0].z == 1.0);  // x = y = 0: not the pair's turned normal
+  CHECK(w.contacts.normal[0].x == 0.0);
+  // the force taken over: round-off only (the existing take-over test's bound)
+  CHECK(w.contacts.normal_force[0] == Approx(f_before.z).epsilon(1e-9));
 }

@@ -7,11 +7,12 @@
 // D = 10.37 mm, H/D 0.75-2, two packings each: mu_w = 1 moves the peak by -3.1 to +0.5 % from
 // 0.3, mu_w = 10 the seed mean by +3.7 % at H/D 0.75 and -1.6 % at 2; measured 2026-12-18).
 // Over H/D 0.75-2 it lifts every height by about the same fraction (600 balls: +16 to +18 % at
-// four of five heights), which the strength factor absorbs: a W/H trend beyond that is not
-// this cause's (README, status). Identifiable with >= 2 distinct height/width ratios;
-// signature: the peak discrepancy falls significantly with height/width (the data are
-// stronger than the frictionless baseline where the specimen is short), the only sign
-// friction can produce.
+// four of five heights), which the strength factor absorbs; a height trend appears only with
+// more balls (H/D 0.75 over 2: +6.5 % at 2000, +11.1 % at 5000, about half the lab's +20 %),
+// so a W/H trend beyond that is not this cause's (README, status). Identifiable with >= 2
+// distinct height/width ratios; signature: the peak discrepancy falls significantly with
+// height/width (the data are stronger than the frictionless baseline where the specimen is
+// short), the only sign friction can produce.
 #include "tools/diagnosis/cause.hpp"
 
 namespace gf::diagnosis {

@@ -14,7 +14,7 @@ inline std::filesystem::path scratch_root() {
 
 // An empty folder `group/name` under the scratch root (emptied if it held files).
 inline std::filesystem::path fresh_scratch(const std::string& group, const std::string& name) {
-  const std::filesystem::path d = scratch_root() / group / name;
+  std::filesystem::path d = scratch_root() / group / name;
   std::filesystem::remove_all(d);
   std::filesystem::create_directories(d);
   return d;

@@ -73,8 +73,9 @@ World spinning_pairs(int n) {
   World w = test::copies(one, n, 10 * kSpinR);
   for (int k = 0; k < n; ++k) {
     const double w0 = kSpinW0 * (1.0 + 0.125 * k);
-    w.particles.spin[2 * k] = {0, -w0, 0};      // contact point of ball 0 (at +R x) moves along +z
-    w.particles.spin[2 * k + 1] = {0, -w0, 0};  // contact point of ball 1 (at -R x) moves along -z
+    w.particles.spin[2 * static_cast<size_t>(k)] = {0, -w0,
+                                                    0};  // contact point of ball 0 (at +R x) moves along +z
+    w.particles.spin[2 * k + 1] = {0, -w0, 0};           // contact point of ball 1 (at -R x) moves along -z
   }
   return w;
 }
@@ -86,10 +87,10 @@ void check_spinning_pairs(World& w, int n) {
     CAPTURE(k);
     const double w0 = kSpinW0 * (1.0 + 0.125 * k);
     const auto& P = w.particles;
-    CHECK(P.velocity[2 * k].x == Approx(-kSpinVn).epsilon(1e-3));
-    CHECK(P.velocity[2 * k].z == Approx(-2 * kSpinMu * kSpinVn).epsilon(1e-3));
+    CHECK(P.velocity[2 * static_cast<size_t>(k)].x == Approx(-kSpinVn).epsilon(1e-3));
+    CHECK(P.velocity[2 * static_cast<size_t>(k)].z == Approx(-2 * kSpinMu * kSpinVn).epsilon(1e-3));
     CHECK(P.velocity[2 * k + 1].z == Approx(2 * kSpinMu * kSpinVn).epsilon(1e-3));
-    CHECK(P.spin[2 * k].y == Approx(-w0 + 5 * kSpinMu * kSpinVn / kSpinR).epsilon(1e-3));
+    CHECK(P.spin[2 * static_cast<size_t>(k)].y == Approx(-w0 + 5 * kSpinMu * kSpinVn / kSpinR).epsilon(1e-3));
     CHECK(P.spin[2 * k + 1].y == Approx(-w0 + 5 * kSpinMu * kSpinVn / kSpinR).epsilon(1e-3));
   }
 }

@@ -126,7 +126,7 @@ TEST_CASE("phase detector finds the constructed initiation and stable-propagatio
   CHECK(f.initiation_breaks.tensile == knee - init + 1);
   CHECK(f.initiation_breaks.shear == 0);
   CHECK(f.stable_breaks.shear == 10 * (300 - knee));
-  CHECK(f.unstable_breaks.shear == 50 * 100);
+  CHECK(f.unstable_breaks.shear == size_t{50} * 100);
   CHECK(f.end_stress_ratio == Approx(1.0 - 2.0 * (0.04 / 0.03 - 1.0)));
 }
 

@@ -79,8 +79,9 @@ bool same_history(const std::vector<HistoryRow>& a, const std::vector<HistoryRow
     const HistoryRow &x = a[k], &y = b[k];
     const double u[] = {x.axial_strain, x.axial_stress, x.lateral_strain, x.top_force, x.bottom_force};
     const double v[] = {y.axial_strain, y.axial_stress, y.lateral_strain, y.top_force, y.bottom_force};
+    // bit for bit: the object representations, so that -0.0 and 0.0 differ
     if (x.step != y.step || x.tensile_breaks != y.tensile_breaks || x.shear_breaks != y.shear_breaks ||
-        std::memcmp(u, v, sizeof u) != 0)
+        std::memcmp(u, v, sizeof u) != 0)  // NOLINT(bugprone-suspicious-memory-comparison)
       return false;
   }
   return true;
@@ -93,7 +94,7 @@ bool same_cracks(const std::vector<CrackRecord>& a, const std::vector<CrackRecor
     const double u[] = {x.sigma, x.tau, x.strength, x.energy};
     const double v[] = {y.sigma, y.tau, y.strength, y.energy};
     if (x.step != y.step || x.id1 != y.id1 || x.id2 != y.id2 || x.mode != y.mode ||
-        std::memcmp(u, v, sizeof u) != 0)
+        std::memcmp(u, v, sizeof u) != 0)  // NOLINT(bugprone-suspicious-memory-comparison): as above
       return false;
   }
   return true;

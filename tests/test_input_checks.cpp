@@ -37,7 +37,7 @@ fs::path scratch(const std::string& name) {
 }
 
 fs::path write(const std::string& name, const std::string& text) {
-  const fs::path p = scratch(name);
+  fs::path p = scratch(name);
   std::ofstream(p, std::ios::binary) << text;
   return p;
 }
@@ -393,7 +393,7 @@ TEST_CASE("input: the content of a mesh or targets or data-set file is never ech
   CHECK_THAT(e, Catch::Contains("'m.obj', line 2") && Catch::Contains("not a supported OBJ statement"));
   CHECK_FALSE(echoes(e));
   e = mesh_error_of(std::string("\x7f"
-                                "ELF\x02\x01\x01\0\0",
+                                "ELF\x02\x01\x01\0\0\0",
                                 10),
                     "m.obj");
   CHECK_THAT(e, Catch::Contains("'m.obj', line 1"));
@@ -437,7 +437,7 @@ namespace {
 fs::path summary_dataset(const std::string& name, const std::vector<std::string>& heights_mm,
                          const std::string& speed = "5.7e-3", const std::string& modulus = "585",
                          const std::string& peak = "15") {
-  const fs::path dir = scratch(name);
+  fs::path dir = scratch(name);
   fs::create_directories(dir);
   std::ofstream out(dir / "dataset.toml");
   out << "[dataset]\nname = \"x\"\n";

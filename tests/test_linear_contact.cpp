@@ -58,7 +58,7 @@ World pressed_pairs(int n) {
   for (int k = 0; k < n; ++k) {
     const double turn = 40.0 * k * std::numbers::pi / 180.0;
     const Vec3 axis{0.0, std::cos(turn), std::sin(turn)};
-    w.particles.spin[2 * k] = (kSlipOmega * (1.0 + 0.25 * k)) * axis;
+    w.particles.spin[2 * static_cast<size_t>(k)] = (kSlipOmega * (1.0 + 0.25 * k)) * axis;
   }
   return w;
 }
@@ -76,7 +76,7 @@ void check_coulomb_slip(World& w, int n, bool in_lanes) {
     for (int k = 0; k < n; ++k) {
       CAPTURE(k, step_k);
       REQUIRE(w.contacts.i[k] == static_cast<uint32_t>(2 * k));
-      const Vec3 w1 = w.particles.spin[2 * k];
+      const Vec3 w1 = w.particles.spin[2 * static_cast<size_t>(k)];
       const Vec3 slide = (1.0 / norm(w1)) * cross(w1, Vec3{1, 0, 0});  // a x n
       const double v = norm(w1) * (kSlipR - 0.5 * kSlipD0);
       const Vec3 fs = w.contacts.shear_force[k];
@@ -92,7 +92,7 @@ void check_coulomb_slip(World& w, int n, bool in_lanes) {
       }
       // Ball 2 is dragged along ball 1's surface motion, and ball 1 held back against it.
       CHECK(dot(fs, slide) == Approx(norm(fs)).epsilon(1e-12));
-      CHECK(dot(w.particles.force[2 * k], slide) == Approx(-norm(fs)).epsilon(1e-12));
+      CHECK(dot(w.particles.force[2 * static_cast<size_t>(k)], slide) == Approx(-norm(fs)).epsilon(1e-12));
     }
   }
   for (int k = 0; k < n; ++k) CHECK(slipped[k]);

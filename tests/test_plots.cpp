@@ -35,7 +35,7 @@ void check_files(const PlotFiles& f) {
 }
 
 std::filesystem::path fresh_dir(const char* name) {
-  const auto dir = gf::test::scratch_root() / name;
+  auto dir = gf::test::scratch_root() / name;
   std::filesystem::remove_all(dir);
   return dir;
 }

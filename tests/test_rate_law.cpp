@@ -195,6 +195,8 @@ TEST_CASE(
     for (size_t k = 0; k < cracks[0].size(); ++k) {
       CHECK(cracks[t][k].bond == cracks[0][k].bond);
       CHECK(cracks[t][k].step == cracks[0][k].step);
+      // bit for bit (-0.0 apart from 0.0)
+      // NOLINTNEXTLINE(bugprone-suspicious-memory-comparison)
       CHECK(std::memcmp(&cracks[t][k].sigma, &cracks[0][k].sigma, sizeof(double)) == 0);
     }
   }

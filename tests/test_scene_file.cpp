@@ -23,7 +23,7 @@ const fs::path kPaper = fs::path(GRAINFRAC_SOURCE_DIR) / "scenes/paper/intact.to
 fs::path scratch(const std::string& name, const std::string& text) {
   const fs::path dir = gf::test::scratch_root() / "grainfrac_scene_tests";
   fs::create_directories(dir);
-  const fs::path p = dir / name;
+  fs::path p = dir / name;
   std::ofstream(p) << text;
   return p;
 }

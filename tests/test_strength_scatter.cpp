@@ -123,7 +123,7 @@ TEST_CASE(
   const double m = 4.0;
   const World w = lattice("[extensions.heterogeneity]\nweibull_modulus = 4\nseed = 11\n");
   const BondMaterial& M = w.materials.bond;
-  REQUIRE(w.bonds.size() == 3 * 30 * 30 * 29);
+  REQUIRE(w.bonds.size() == size_t{3} * 30 * 30 * 29);
   const std::vector<double> wt = factors(w.bonds.tensile_strength, M.tensile_strength);
   const std::vector<double> wc = factors(w.bonds.cohesion, M.cohesion);
   // E[w^k] = Gamma(1 + k/m) / Gamma(1 + 1/m)^k

@@ -25,7 +25,7 @@ namespace {
 const fs::path kSource = GRAINFRAC_SOURCE_DIR;
 
 fs::path scratch_dir(const std::string& name) {
-  const fs::path d = gf::test::scratch_root() / "grainfrac_test_study" / name;
+  fs::path d = gf::test::scratch_root() / "grainfrac_test_study" / name;
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
@@ -33,7 +33,7 @@ fs::path scratch_dir(const std::string& name) {
 
 // A study file in `dir` over the lattice scene; `extra` is appended (to break it on purpose).
 fs::path study_file(const fs::path& dir, const std::string& body) {
-  const fs::path f = dir / "study.toml";
+  fs::path f = dir / "study.toml";
   std::ofstream(f) << body;
   return f;
 }

@@ -1,34 +1,27 @@
 #!/usr/bin/env bash
 # Style gate of CI: every C++ file git tracks must be unchanged by clang-format (.clang-format),
-# and every .cpp file git tracks outside tests/ must have no clang-tidy finding (.clang-tidy), in
+# and every .cpp file git tracks, tests/ included, must have no clang-tidy finding (.clang-tidy), in
 # the file or in a project header it includes, with the compile commands of the build folder
 # given (default build/; a file that build does not compile, such as the serial ranks or a fuzz
 # target, gets the command of its nearest neighbour, as clang-tidy infers it). The files of
 # tools/style_checked_files.txt are checked too, with the clang static analyzer (clang-analyzer-*)
 # on: the analyzer doubles the cost of a file, and that file says what the tree would cost.
 # One clang-tidy per file, on $(nproc) jobs. Exit 1 naming each file that fails.
-#   --tests     tests/ too (about half as much CPU again; not run by CI)
 #   --analyzer  the analyzer on every file checked (about twice the CPU; not run by CI)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 analyze_all=false
-with_tests=false
 while [[ "${1:-}" == --* ]]; do
   case $1 in
     --analyzer) analyze_all=true ;;
-    --tests) with_tests=true ;;
-    *) echo "check_style: unknown option $1 (expected --tests or --analyzer)" >&2; exit 2 ;;
+    *) echo "check_style: unknown option $1 (expected --analyzer)" >&2; exit 2 ;;
   esac
   shift
 done
 build=${1:-build}
 mapfile -t formatted < <(git ls-files '*.cpp' '*.hpp' '*.h')
 mapfile -t analyzed < <(grep -v '^#' tools/style_checked_files.txt | grep .)
-if $with_tests; then
-  mapfile -t sources < <(git ls-files '*.cpp')
-else  # the listed files of tests/ are checked in any case
-  mapfile -t sources < <( (git ls-files '*.cpp' | grep -v '^tests/'; printf '%s\n' "${analyzed[@]}") | sort -u)
-fi
+mapfile -t sources < <(git ls-files '*.cpp')
 if ((${#formatted[@]} == 0 || ${#sources[@]} == 0)); then  # outside a git checkout: nothing to check
   echo "check_style: git lists no C++ file" >&2
   exit 1

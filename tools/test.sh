@@ -5,8 +5,8 @@
 #  release     GCC Release build of everything, warnings as errors in the project's own code
 #              (GRAINFRAC_WERROR); every ctest entry (none found is a failure); ctest must have
 #              one entry per Catch2 case (a name that CMake split would run nothing).
-#  style       tools/check_style.sh: clang-format on every C++ file, clang-tidy on every .cpp
-#              outside tests/ (the analyzer on tools/style_checked_files.txt), a job per core.
+#  style       tools/check_style.sh: clang-format on every C++ file, clang-tidy on every .cpp,
+#              tests/ included (the analyzer on tools/style_checked_files.txt), a job per core.
 #  sanitizers  tools/test_sanitized.sh: the [unit] cases under ASan+UBSan, then one bounded
 #              libFuzzer run per target in that build, then the [threads] cases under TSan
 #              with a libtbb built with TSan from Debian's source (fetched from deb.debian.org:

@@ -39,9 +39,8 @@
 # 2026-12-18 on four of the asan build's files, the Catch2 runner 50.0 -> 37.3 CPU s); a
 # debugger session that wants variables sets CMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g.
 # STAGES picks stages (default "asan fuzz tsan", what CI runs). CPU, clean folders, no ccache
-# (README "Reliability"): asan and fuzz 893 s together (the last clean CI), tsan 565 s (measured
-# alone: the libtbb fetch and build, the TSan build, its 17 cases, no race report). With release
-# 972 s and style 44 s, CI takes ~2,470 of the ~3,000 CPU s that 25 min on 2 cores give.
+# (README "Reliability"): the three stages 965 CPU s, 519 s of wall time, in the clean CI of
+# 2026-12-18 (ae09ab5), where release took 952 and style 571: about 2,490 CPU s, 22 min.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=$(nproc)

@@ -87,23 +87,30 @@ void run_steps(World& w, uint64_t n) {
   for (uint64_t k = 0; k < n; ++k) step(w);
 }
 
+// A stage of fixed length: its steps run and recorded.
+void run_stage(World& w, GenesisStage stage, uint64_t n, GenesisReport& rep) {
+  run_steps(w, n);
+  rep.phases.push_back({.stage = stage, .steps = n});
+}
+
 // Settles until the unbalanced-force ratio is below the threshold, or it has set no new low for
 // stall_steps (0: never; a frictionless packing near jamming creeps, and its ratio has a floor
-// that can lie above the threshold), or the step cap is reached. Adds the steps run to `steps`;
-// returns which rule ended it: "threshold", "stalled" or "step cap".
-const char* settle(World& w, double threshold, const PackingSpec& s, double& ratio, uint64_t& steps,
-                   const GenesisProgressFn& progress) {
+// that can lie above the threshold), or the step cap is reached. Records the stage (its steps,
+// which rule ended it, the ratio and the vessel's mean stress at its end), adds its steps to
+// settle_steps and sets settle_end; returns the ratio at its end.
+double settle(World& w, double threshold, const PackingSpec& s, double volume, GenesisStage stage,
+              GenesisReport& rep, const GenesisProgressFn& progress) {
   uint64_t done = 0, lowest_at = 0;
   double lowest = std::numeric_limits<double>::infinity();
-  ratio = 1.0;
-  const char* end = "step cap";
+  double ratio = 1.0;
+  SettleEnd end = SettleEnd::StepCap;
   while (done < s.max_settle_steps) {
     run_steps(w, kCheckEvery);
     done += kCheckEvery;
     ratio = mean_unbalanced_ratio(w);
     if (progress) progress("settle", std::min(1.0, std::log(ratio) / std::log(threshold)));
     if (ratio < threshold) {
-      end = "threshold";
+      end = SettleEnd::Threshold;
       break;
     }
     if (ratio < lowest) {
@@ -111,12 +118,18 @@ const char* settle(World& w, double threshold, const PackingSpec& s, double& rat
       lowest_at = done;
     }
     if (s.settle_stall_steps > 0 && done - lowest_at >= s.settle_stall_steps) {
-      end = "stalled";
+      end = SettleEnd::Stalled;
       break;
     }
   }
-  steps += done;
-  return end;
+  rep.settle_steps += done;
+  rep.settle_end = end;
+  rep.phases.push_back({.stage = stage,
+                        .end = end,
+                        .steps = done,
+                        .unbalanced_ratio = ratio,
+                        .mean_stress = mean_contact_stress(w, volume)});
+  return ratio;
 }
 
 // Touching contacts per ball: ball-ball with a compressive force, ball-wall with an overlap
@@ -161,16 +174,16 @@ double install_isotropic_stress(World& w, std::vector<double>& radius, double vo
   double slope = mean_stress_per_radius_scale(w, volume);  // dp / d ln s
   for (int it = 0; it < kStressIterations; ++it) {
     if (std::fabs(p / sigma0 - 1.0) <= kStressTolerance) {
-      rep.settle_end = settle(w, s.equilibrium_ratio, s, ratio, rep.settle_steps, {});
-      p = mean_contact_stress(w, volume);
+      ratio = settle(w, s.equilibrium_ratio, s, volume, GenesisStage::StressSettle, rep, {});
+      p = rep.phases.back().mean_stress;
       if (std::fabs(p / sigma0 - 1.0) <= kStressTolerance) break;
     }
     const double step = slope > 0.0 ? (sigma0 - p) / slope : std::copysign(kMaxScaleGrowth, sigma0 - p);
     const double previous_scale = scale, previous_p = p;
     scale *= std::exp(std::clamp(step, -kMaxScaleShrink, kMaxScaleGrowth));
     set_radii(w, radius, scale);
-    rep.settle_end = settle(w, 10.0 * s.equilibrium_ratio, s, ratio, rep.settle_steps, {});
-    p = mean_contact_stress(w, volume);
+    ratio = settle(w, 10.0 * s.equilibrium_ratio, s, volume, GenesisStage::StressStep, rep, {});
+    p = rep.phases.back().mean_stress;
     slope = (p - previous_p) / std::log(scale / previous_scale);
   }
   for (double& r : radius) r *= scale;
@@ -251,10 +264,11 @@ void expand_and_settle(World& w, const std::vector<double>& radius, const Packin
     run_steps(w, kStepsPerIncrement);
     if (progress) progress("expand", static_cast<double>(k) / kGrowthIncrements);
   }
+  rep.phases.push_back({.stage = GenesisStage::Expansion, .steps = kGrowthIncrements * kStepsPerIncrement});
   const bool loosely = s.isotropic_stress > 0.0;
-  rep.settle_end = settle(w, (loosely ? 10.0 : 1.0) * s.equilibrium_ratio, s, rep.unbalanced_ratio,
-                          rep.settle_steps, progress);
-  rep.locked_in_stress = rep.installed_stress = mean_contact_stress(w, volume);
+  rep.unbalanced_ratio = settle(w, (loosely ? 10.0 : 1.0) * s.equilibrium_ratio, s, volume,
+                                GenesisStage::Settle, rep, progress);
+  rep.locked_in_stress = rep.installed_stress = rep.phases.back().mean_stress;
 }
 
 // A specimen cut from a taller packing: the platens move onto the cut faces (z = lo, hi of the
@@ -280,7 +294,7 @@ void carve(World& w, const GrainShape& shape, bool cut_ends, GenesisReport& rep)
   if (rep.balls_carved == 0 && !cut_ends) return;
   remove_flagged(w, outside);
   if (cut_ends) seat_platens(w, shape);
-  run_steps(w, kRelaxSteps);
+  run_stage(w, GenesisStage::CarveRelax, kRelaxSteps, rep);
 }
 
 // Floaters (P&C step 3): balls with fewer than min_contacts touching contacts grow a little,
@@ -298,7 +312,7 @@ void remove_floaters(World& w, const PackingSpec& s, GenesisReport& rep) {
     if (floaters == 0) break;
     w.update_mass_from_density();
     w.neighbours.valid = false;
-    run_steps(w, kRelaxSteps);
+    run_stage(w, GenesisStage::FloaterRelax, kRelaxSteps, rep);
   }
   const auto n = contact_counts(w);
   std::vector<uint8_t> floater(n.size(), 0);
@@ -345,7 +359,7 @@ size_t bond_and_relieve(World& w, const GrainShape& shape, const PackingSpec& s,
   zero_wall_contact_forces(w);
   for (auto& v : w.particles.velocity) v = Vec3{};
   for (auto& v : w.particles.spin) v = Vec3{};
-  run_steps(w, kRelaxSteps);
+  run_stage(w, GenesisStage::BondRelax, kRelaxSteps, rep);
   const auto& W = w.walls;
   rep.residual_stress = 0.5 * (std::fabs(W.force[0].z) + std::fabs(W.force[1].z)) / shape.cross_section;
   return touching;

@@ -12,13 +12,37 @@
 #pragma once
 #include <cstdint>
 #include <functional>
-#include <string>
+#include <vector>
 
 #include "ecs/world.hpp"
 #include "scenes/grain_shape.hpp"
 #include "scenes/scene.hpp"
 
 namespace gf {
+
+// Genesis's stages in order; the sigma0 ones run only with an isotropic stress to install.
+enum class GenesisStage : uint8_t {
+  Expansion,     // radii grown from half to full size, fixed steps
+  Settle,        // settling at the target porosity (loosely when sigma0 follows)
+  StressStep,    // settling after one radius change towards sigma0 (loosely)
+  StressSettle,  // the full settling once p is within tolerance of sigma0
+  CarveRelax,    // relaxation after carving, fixed steps
+  FloaterRelax,  // relaxation after one round of floater growth, fixed steps
+  BondRelax,     // relaxation after bonding and relief, fixed steps
+};
+
+// How a stage ended: after its fixed steps, or how its settling ended (genesis.cpp settle).
+enum class SettleEnd : uint8_t { Fixed, Threshold, Stalled, StepCap };
+
+// One stage as run: its steps, how it ended, and for settlings the unbalanced ratio and the
+// vessel's mean stress at its end (0 for fixed stages).
+struct GenesisPhase {
+  GenesisStage stage = GenesisStage::Expansion;
+  SettleEnd end = SettleEnd::Fixed;
+  uint64_t steps = 0;
+  double unbalanced_ratio = 0.0;
+  double mean_stress = 0.0;  // Pa
+};
 
 struct GenesisReport {
   size_t balls_placed = 0;      // balls generated in the vessel
@@ -37,8 +61,9 @@ struct GenesisReport {
   double residual_stress = 0.0;       // mean platen stress after relief and relaxation, Pa
   double unbalanced_ratio = 0.0;      // at the end of settling
   uint64_t settle_steps = 0, steps = 0;
-  bool settled = false;    // the last settling reached equilibrium_ratio
-  std::string settle_end;  // how the last settling ended: "threshold", "stalled", "step cap"
+  bool settled = false;               // the last settling reached equilibrium_ratio
+  SettleEnd settle_end = SettleEnd::Fixed;  // how the last settling ended
+  std::vector<GenesisPhase> phases;   // every stage in order; their steps add up to `steps`
 };
 
 // Stage name and fraction done of that stage.

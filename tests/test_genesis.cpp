@@ -2,6 +2,7 @@
 // porosity, equilibrium, bonding, relief of the locked-in stress, reproducibility by seed.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 #include "scenes/genesis.hpp"
@@ -144,17 +145,50 @@ TEST_CASE("settling ends at the threshold, at a stall of the ratio, or at the st
   pack.settle_stall_steps = 1000;
   gf::World w;
   const gf::GenesisReport stalled = gf::run_genesis(w, shape, pack, gf::Materials{});
-  CHECK(stalled.settle_end == "stalled");
+  CHECK(stalled.settle_end == gf::SettleEnd::Stalled);
   CHECK_FALSE(stalled.settled);
   CHECK(stalled.settle_steps < pack.max_settle_steps);
   pack.settle_stall_steps = 0;
   const gf::GenesisReport capped = gf::run_genesis(w, shape, pack, gf::Materials{});
-  CHECK(capped.settle_end == "step cap");
+  CHECK(capped.settle_end == gf::SettleEnd::StepCap);
   CHECK(capped.settle_steps == pack.max_settle_steps);
   pack.equilibrium_ratio = 1e-3;
   const gf::GenesisReport settled = gf::run_genesis(w, shape, pack, gf::Materials{});
-  CHECK(settled.settle_end == "threshold");
+  CHECK(settled.settle_end == gf::SettleEnd::Threshold);
   CHECK(settled.settled);
+}
+
+TEST_CASE("the genesis stages as run account for every genesis step", "[genesis]") {
+  // GenesisReport::phases (summary.json's genesis_steps_by_phase): expansion first, then the
+  // settling, the sigma0 radius steps and the full settling at sigma0, the relaxations; their
+  // steps add up to the genesis clock's, and the figures the report takes from the last
+  // settling are that stage's.
+  const gf::GrainShape shape = gf::make_grain_shape(small_hex());
+  gf::PackingSpec pack;
+  pack.seed = 7;
+  pack.isotropic_stress = 0.1e6;
+  gf::World w;
+  const gf::GenesisReport r = gf::run_genesis(w, shape, pack, gf::Materials{});
+  REQUIRE(r.phases.size() >= 5);
+  uint64_t steps = 0, settle_steps = 0, stress_steps = 0;
+  for (const gf::GenesisPhase& p : r.phases) {
+    steps += p.steps;
+    if (p.end != gf::SettleEnd::Fixed) settle_steps += p.steps;
+    stress_steps += p.stage == gf::GenesisStage::StressStep;
+  }
+  CHECK(steps == r.steps);
+  CHECK(settle_steps == r.settle_steps);
+  CHECK(stress_steps >= 1);
+  CHECK(r.phases.front().stage == gf::GenesisStage::Expansion);
+  CHECK(r.phases[1].stage == gf::GenesisStage::Settle);
+  CHECK(r.phases[1].mean_stress == r.locked_in_stress);
+  CHECK(r.phases.back().stage == gf::GenesisStage::BondRelax);
+  const auto last_settle = std::find_if(r.phases.rbegin(), r.phases.rend(),
+                                        [](const gf::GenesisPhase& p) { return p.end != gf::SettleEnd::Fixed; });
+  CHECK(last_settle->stage == gf::GenesisStage::StressSettle);
+  CHECK(last_settle->end == r.settle_end);
+  CHECK(last_settle->unbalanced_ratio == r.unbalanced_ratio);
+  CHECK(last_settle->mean_stress == r.installed_stress);
 }
 
 TEST_CASE("a specimen cut from a taller packing sits between platens seated on its cut faces", "[genesis]") {

@@ -9,6 +9,20 @@
 #include "tools/io/output_files.hpp"
 
 namespace gf {
+
+// The names summary.json gives genesis's stages and how each ended (read back by the same table).
+NLOHMANN_JSON_SERIALIZE_ENUM(GenesisStage, {{GenesisStage::Expansion, "expansion"},
+                                            {GenesisStage::Settle, "settle"},
+                                            {GenesisStage::StressStep, "stress_step"},
+                                            {GenesisStage::StressSettle, "stress_settle"},
+                                            {GenesisStage::CarveRelax, "carve_relax"},
+                                            {GenesisStage::FloaterRelax, "floater_relax"},
+                                            {GenesisStage::BondRelax, "bond_relax"}})
+NLOHMANN_JSON_SERIALIZE_ENUM(SettleEnd, {{SettleEnd::Fixed, "fixed"},
+                                         {SettleEnd::Threshold, "threshold"},
+                                         {SettleEnd::Stalled, "stalled"},
+                                         {SettleEnd::StepCap, "step cap"}})
+
 namespace {
 
 using nlohmann::json;
@@ -110,6 +124,13 @@ void summary_fields(Io& io, S& s) {
     o("settled", g.settled);
     o("settle_end", g.settle_end);
     o("genesis_steps", g.steps);
+    o.array("genesis_steps_by_phase", g.phases, [](auto& ph, auto& phase) {
+      ph("phase", phase.stage);
+      ph("steps", phase.steps);
+      ph("end", phase.end);
+      ph("unbalanced_ratio", phase.unbalanced_ratio);
+      ph("mean_stress_Pa", phase.mean_stress);
+    });
     o.if_positive("analytic_young_modulus_Pa", sp.analytic_young);
     o.if_positive("analytic_young_modulus_gauge_Pa", sp.analytic_young_gauge);
   });

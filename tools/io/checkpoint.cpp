@@ -141,11 +141,11 @@ template <class A, class G>
 void genesis_fields(A& a, G& g) {
   auto& [balls_placed, balls_carved, floaters_found, floaters_removed, balls, bonds, porosity_ball_volume,
          porosity_mean_radius, coordination, bonds_per_ball, locked_in_stress, installed_stress, radius_scale,
-         residual_stress, unbalanced_ratio, settle_steps, steps, settled, settle_end] = g;
+         residual_stress, unbalanced_ratio, settle_steps, steps, settled, settle_end, phases] = g;
   a(balls_placed), a(balls_carved), a(floaters_found), a(floaters_removed), a(balls), a(bonds);
   a(porosity_ball_volume), a(porosity_mean_radius), a(coordination), a(bonds_per_ball), a(locked_in_stress);
   a(installed_stress), a(radius_scale), a(residual_stress), a(unbalanced_ratio), a(settle_steps), a(steps);
-  a(settled), a(settle_end);
+  a(settled), a(settle_end), a(phases);
 }
 
 template <class A, class S>

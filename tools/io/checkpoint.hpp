@@ -27,7 +27,8 @@
 
 namespace gf {
 
-inline constexpr int kCheckpointFormat = 2;  // 2: sparse columns (bond normals, joint planes of rows)
+inline constexpr int kCheckpointFormat = 3;  // 2: sparse columns (bond normals, joint planes of rows),
+                                             // 3: genesis stages (GenesisReport::phases)
 
 // A checkpoint that cannot be used; what() says why. Bad input: exit code 2.
 struct CheckpointError : std::invalid_argument {

@@ -266,8 +266,8 @@ void expand_and_settle(World& w, const std::vector<double>& radius, const Packin
   }
   rep.phases.push_back({.stage = GenesisStage::Expansion, .steps = kGrowthIncrements * kStepsPerIncrement});
   const bool loosely = s.isotropic_stress > 0.0;
-  rep.unbalanced_ratio = settle(w, (loosely ? 10.0 : 1.0) * s.equilibrium_ratio, s, volume,
-                                GenesisStage::Settle, rep, progress);
+  rep.unbalanced_ratio =
+      settle(w, (loosely ? 10.0 : 1.0) * s.equilibrium_ratio, s, volume, GenesisStage::Settle, rep, progress);
   rep.locked_in_stress = rep.installed_stress = rep.phases.back().mean_stress;
 }
 

@@ -61,9 +61,9 @@ struct GenesisReport {
   double residual_stress = 0.0;       // mean platen stress after relief and relaxation, Pa
   double unbalanced_ratio = 0.0;      // at the end of settling
   uint64_t settle_steps = 0, steps = 0;
-  bool settled = false;               // the last settling reached equilibrium_ratio
+  bool settled = false;                     // the last settling reached equilibrium_ratio
   SettleEnd settle_end = SettleEnd::Fixed;  // how the last settling ended
-  std::vector<GenesisPhase> phases;   // every stage in order; their steps add up to `steps`
+  std::vector<GenesisPhase> phases;         // every stage in order; their steps add up to `steps`
 };
 
 // Stage name and fraction done of that stage.

@@ -849,6 +849,7 @@ SceneDescription paper_intact_scene() {
   s.output.folder = "runs/paper-intact";
   s.loading.density_scaling = 100.0;   // quasi-static: changes E and peak < 2 % (test_uniaxial)
   s.packing.isotropic_stress = 0.1e6;  // P&C 2004 sigma0
+  s.packing.max_settle_steps = 4000;   // the creep at sigma0 cut short (README "Specimen genesis")
   s.materials.contact.convention = StiffnessConvention::Pfc4BallSeries;  // the paper's PFC 4
   s.materials.wall.convention = StiffnessConvention::Pfc4BallSeries;     // rigid platens
   s.source_file = "(built-in paper-intact)";

@@ -183,8 +183,9 @@ TEST_CASE("the genesis stages as run account for every genesis step", "[genesis]
   CHECK(r.phases[1].stage == gf::GenesisStage::Settle);
   CHECK(r.phases[1].mean_stress == r.locked_in_stress);
   CHECK(r.phases.back().stage == gf::GenesisStage::BondRelax);
-  const auto last_settle = std::find_if(r.phases.rbegin(), r.phases.rend(),
-                                        [](const gf::GenesisPhase& p) { return p.end != gf::SettleEnd::Fixed; });
+  const auto last_settle = std::find_if(r.phases.rbegin(), r.phases.rend(), [](const gf::GenesisPhase& p) {
+    return p.end != gf::SettleEnd::Fixed;
+  });
   CHECK(last_settle->stage == gf::GenesisStage::StressSettle);
   CHECK(last_settle->end == r.settle_end);
   CHECK(last_settle->unbalanced_ratio == r.unbalanced_ratio);

@@ -212,6 +212,11 @@ TEST_CASE("the causes: identifiability from the conditions and scene keys checke
   CHECK(s.materials.wall.friction == 0.3);
   CHECK(write_scene(with_scene_keys(tiny_scene(), {})) == write_scene(tiny_scene()));
   CHECK_THROWS_AS(with_scene_keys(tiny_scene(), {{"extensions.no_such_law", "x", 1.0}}), SceneError);
+  // A refused value names the keys set and the parser's key, never a line of the generated text.
+  CHECK_THROWS_WITH(
+      with_scene_keys(tiny_scene(), {{"platens", "friction", -1.0}}),
+      Catch::StartsWith("(built-in paper-intact) with [platens] friction = -1: platens.friction: ") &&
+          !Catch::Contains("generated"));
 }
 
 TEST_CASE("the heterogeneity cause's variance parameter: the Weibull modulus of a factor variance",
@@ -464,6 +469,9 @@ TEST_CASE("grainfrac diagnose: a cause whose scene keys are refused says which k
   CHECK_THAT(why, Catch::Contains("at test 't4'") &&
                       Catch::Contains("extensions.temperature.temperature_c") &&
                       Catch::Contains("expected a WLF shift |log10 a_T| <= 300"));
+  // The scene file it names, with the keys set on it, and no line: the parsed text is generated,
+  // so a line of it would point nowhere in tiny.toml (before: "tiny.toml:37: ...").
+  CHECK_THAT(why, Catch::Contains("tiny.toml with [") && !Catch::Matches(".*\\.toml:[0-9].*"));
   for (const auto& c : j["candidates"])
     if (c["cause"] != "temperature_dependence") CHECK(c["simulable"] == true);
   std::string cell;  // the reason as report.md's table cell has it ('|' escaped)

@@ -28,10 +28,19 @@ SceneDescription with_scene_keys(const SceneDescription& scene, const SceneKeys&
   }
   std::ostringstream text;
   text << root << '\n';
-  SceneDescription out =
-      parse_scene_text(text.str(), scene.source_file.empty() ? "(diagnosis scene)" : scene.source_file);
-  out.source_file = scene.source_file;
-  return out;
+  // The text is generated, so a line number in it would point nowhere: a refusal names the scene
+  // file and the keys set on it, then the parser's key and what it expected.
+  const std::string generated = "(generated scene)";
+  try {
+    SceneDescription out = parse_scene_text(text.str(), generated);
+    out.source_file = scene.source_file;
+    return out;
+  } catch (const SceneError& e) {
+    std::string why = e.what();
+    if (why.rfind(generated + ":", 0) == 0) why = why.substr(why.find(": ", generated.size()) + 2);
+    throw SceneError((scene.source_file.empty() ? std::string("the diagnosis scene") : scene.source_file) +
+                     " with " + describe(keys) + ": " + why);
+  }
 }
 
 std::string describe(const SceneKeys& keys) {

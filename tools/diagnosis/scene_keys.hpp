@@ -21,7 +21,8 @@ struct SceneKey {
 };
 using SceneKeys = std::vector<SceneKey>;
 
-// The scene with the keys set; throws SceneError if the parser rejects one.
+// The scene with the keys set; throws SceneError if the parser rejects one: "SCENE with [table]
+// key = value, ...: table.key: what was expected" (no line: the text it parses is generated).
 SceneDescription with_scene_keys(const SceneDescription& scene, const SceneKeys& keys);
 
 // "[platens] friction = 0.2, [extensions.rate] strength_log_slope = 0.03" (for reports).

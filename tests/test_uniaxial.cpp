@@ -125,8 +125,8 @@ TEST_CASE("density scaling by 100 keeps the test quasi-static: E and the seed-me
   //    of 3 seeds' differences has a chaotic part of ~1.2 % / sqrt(3) ~ 0.7 % (one bond each),
   //    the inertial bias is of order I / I0 ~ 1e-3 (mu(I) rheology, I0 ~ 0.3): bound 2 % on the
   //    mean (about 3 standard errors). Measured: 0.4 % on seed 11 alone.
-  // Why 100 and not more: on the full-size paper grain, f = 300 (seeds 1-3) and 1000 (seeds 1-2)
-  // keep E within 0.3 % and nu within 0.7 % of f = 100, but the peak rises by 1.7 % and 3.3 % and
+  // Why 100 and not more: on the full-size paper grain, f = 300 (seeds 1-5) and 1000 (seeds 1-2)
+  // keep E within 0.3 % and nu within 0.7 % of f = 100, but the peak rises by 1.4 % and 3.3 % and
   // the breaks at the 80 % post-peak stop by 16 % and 40 % (70-80 breaks per unit of sqrt(f),
   // against a seed spread of 160): the break cascade after the peak is rate-dependent there.
   const double factor[2] = {1.0, 100.0}, edge = 3e-3, area = edge * edge;

@@ -249,6 +249,9 @@ int run_case(const std::string& name, int threads, uint64_t steps_arg) {
     time_systems(w, per_chunk, t);  // per-system CPU time: meaningful at 1 thread
   else
     for (uint64_t k = 0; k < kChunks * per_chunk; ++k) gf::step(w);  // same trajectory length
+  // The peak before the floor pass, whose own copies of the history and slot columns are the
+  // benchmark's, not the engine's.
+  const long hwm = status_kb("VmHWM");
   double floor = 1e300;  // the pair system's memory floor, thread CPU time per pass (1 thread)
   if (threads == 1) {
     gf::bench::PairMemoryFloor pass(w);
@@ -262,7 +265,6 @@ int run_case(const std::string& name, int threads, uint64_t steps_arg) {
   } else {
     floor = 0.0;
   }
-  const long hwm = status_kb("VmHWM");
   std::printf(
       "%-15s %2d %7zu %7zu %7zu %6.2f %6.2f %8.3f %8.3f %8.3f %8.2f %8.2f %8.1f %6.1f %6.1f | %5.1f %5.1f "
       "%6.1f %6.1f %5.1f %5.1f %5.1f | %3llu %016llx\n",

@@ -38,8 +38,10 @@ struct ContactTable {
 };
 static_assert(only_columns<ContactTable>, "every ContactTable member is listed in columns()");
 
-// First row whose key (i, j) is not below (a, b); the rows are sorted by (i, j).
-inline size_t lower_bound_pair(const ContactTable& C, uint32_t a, uint32_t b) {
+// First row whose key (i, j) is not below (a, b); the rows are sorted by (i, j). Pairs: a
+// ContactTable, or any list of pairs with columns i, j and size() (a PairList).
+template <class Pairs>
+size_t lower_bound_pair(const Pairs& C, uint32_t a, uint32_t b) {
   size_t lo = 0, hi = C.size();
   while (lo < hi) {
     const size_t mid = lo + (hi - lo) / 2;

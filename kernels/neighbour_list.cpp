@@ -1,7 +1,8 @@
 // neighbour_list.cpp: the Verlet neighbour list. Candidate ball-ball pairs within the skin and
 // ball-wall candidates are rebuilt only when a ball may have closed the skin since the last
 // build: 2 max|dx_ball| > skin (ball-ball) or max|dx_ball| + max|dx_wall| > skin (ball-wall).
-// Contact history is carried over by a merge of the old and new (i, j)-sorted lists. After a
+// Contact history is carried over by a merge of the old and new (i, j)-sorted lists, column by
+// column in place (a rebuild holds one column twice, not the old and the new table). After a
 // rebuild bonds are paired with their contact rows, the force-store slots and the CSR incidence
 // are laid out again and dt is re-estimated.
 #include <algorithm>
@@ -29,31 +30,70 @@ double default_skin(const World& world) {
   return 0.2 * *std::min_element(r.begin(), r.end());
 }
 
-// New rows for the candidate pairs; a pair already in the old table keeps its row's history.
-// Parallel over blocks of rows: each block finds its start in the old table by binary search,
-// then merges linearly; every row is written by one task only. The few smooth-joint rows' joint
-// planes (a sparse column, which copy_row leaves alone) follow their pairs afterwards, and new
-// rows across a flaw take theirs, in one task.
-void merge_ball_contacts(World& world, const PairList& pairs) {
+constexpr uint32_t kFreshRow = 0xffffffffu;  // a candidate pair that had no row before the rebuild
+
+// For every candidate pair, its row in the old table (both sorted by (i, j)), or kFreshRow.
+// Parallel over blocks of pairs: each block finds its start in the old table by binary search,
+// then merges linearly.
+std::vector<uint32_t> old_rows_of(const ContactTable& old, const PairList& pairs) {
+  std::vector<uint32_t> source(pairs.size());
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, pairs.size(), 4096), [&](const auto& range) {
+    if (range.empty()) return;
+    size_t o = lower_bound_pair(old, pairs.i[range.begin()], pairs.j[range.begin()]);
+    for (size_t c = range.begin(); c != range.end(); ++c) {
+      const uint32_t a = pairs.i[c], b = pairs.j[c];
+      while (o < old.size() && (old.i[o] < a || (old.i[o] == a && old.j[o] < b))) ++o;
+      const bool kept = o < old.size() && old.i[o] == a && old.j[o] == b;
+      source[c] = kept ? static_cast<uint32_t>(o) : kFreshRow;
+    }
+  });
+  return source;
+}
+
+// New value c of one column is old value source[c], or value-initialised for a fresh row (its
+// row is set afterwards). The old buffer goes when the new one is complete, so a rebuild holds
+// one column twice at a time, not the whole table.
+template <class T>
+void carry_column(std::vector<T>& column, const std::vector<uint32_t>& source) {
+  std::vector<T> carried(source.size());
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, source.size(), 4096), [&](const auto& range) {
+    for (size_t c = range.begin(); c != range.end(); ++c)
+      if (source[c] != kFreshRow) carried[c] = column[source[c]];
+  });
+  column.swap(carried);
+}
+
+// New rows for the candidate pairs; a pair already in the old table (source: its old row, from
+// old_rows_of) keeps its row's history. The table is rebuilt in place, column by column (carry_column), so
+// that a rebuild of a large specimen does not hold the old and the new table at once: first the few
+// smooth-joint rows' joint planes (a sparse column) follow their pairs, then the pairs become the i, j
+// columns and every other column is carried over, then the fresh rows are set (in parallel, one task per
+// row), and new rows across a flaw take their joint planes, in one task.
+void merge_ball_contacts(World& world, PairList& pairs, const std::vector<uint32_t>& source) {
   const auto& P = world.particles;
   const auto& M = world.materials.contact;
-  const ContactTable& old = world.contacts;
-  ContactTable C;
+  ContactTable& C = world.contacts;
   const size_t n = pairs.size();
-  resize_rows(C, n);
-  C.i = pairs.i;
-  C.j = pairs.j;
-  std::vector<uint8_t> fresh(n, 0);
+  SparseColumn<uint32_t> joint;
+  for (size_t k = 0; k < C.joint.entries(); ++k) {  // ascending old rows: ascending new rows
+    const size_t o = C.joint.rows[k];
+    const size_t c = lower_bound_pair(pairs, C.i[o], C.j[o]);
+    if (c < n && pairs.i[c] == C.i[o] && pairs.j[c] == C.j[o]) joint.append(c, C.joint.values[k]);
+  }
+  C.joint = std::move(joint);
+  C.i = std::move(pairs.i);
+  C.j = std::move(pairs.j);
+  pairs.clear();
+  for_each_column(C, [&]<class Column>(Column& column) {
+    if constexpr (!is_sparse_column<Column>)
+      if (present(column) && static_cast<const void*>(&column) != &C.i &&
+          static_cast<const void*>(&column) != &C.j)
+        carry_column(column, source);
+  });
   tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 4096), [&](const auto& range) {
-    if (range.empty()) return;
-    size_t o = lower_bound_pair(old, C.i[range.begin()], C.j[range.begin()]);
     for (size_t c = range.begin(); c != range.end(); ++c) {
+      if (source[c] != kFreshRow) continue;
       const uint32_t a = C.i[c], b = C.j[c];
-      while (o < old.size() && (old.i[o] < a || (old.i[o] == a && old.j[o] < b))) ++o;
-      if (o < old.size() && old.i[o] == a && old.j[o] == b) {  // surviving pair keeps its history
-        copy_row(C, c, old, o);
-        continue;
-      }
       const double R1 = P.radius[a], R2 = P.radius[b];
       const double kn = contact_kn(M, R1, R2);
       const double ks = M.stiffness_ratio > 0.0 ? kn / M.stiffness_ratio : 0.0;
@@ -61,18 +101,11 @@ void merge_ball_contacts(World& world, const PairList& pairs) {
       // i, j, law, kn, ks, ref_gap, shear_force, normal, joint (none: linear), normal_force
       set_row(C, c, a, b, ContactLaw::Linear, kn, ks, 0.0, Vec3{}, (1.0 / norm(d)) * d,
               std::optional<uint32_t>{}, 0.0);
-      fresh[c] = 1;
     }
   });
-  for (size_t k = 0; k < old.joint.entries(); ++k) {  // ascending old rows: ascending new rows
-    const size_t o = old.joint.rows[k];
-    const size_t c = lower_bound_pair(C, old.i[o], old.j[o]);
-    if (c < n && C.i[c] == old.i[o] && C.j[c] == old.j[o]) C.joint.append(c, old.joint.values[k]);
-  }
-  world.contacts = std::move(C);
   if (world.joints.size() == 0) return;
-  for (size_t c = 0; c < n; ++c)               // new contacts across a flaw (3.3 step 4)
-    if (fresh[c]) assign_joint_law(world, c);  // few: most rows survive a rebuild
+  for (size_t c = 0; c < n; ++c)                             // new contacts across a flaw (3.3 step 4)
+    if (source[c] == kFreshRow) assign_joint_law(world, c);  // few: most rows survive a rebuild
 }
 
 // Ball-wall candidates (gap < skin), brute force over the few walls. Parallel and deterministic:
@@ -146,25 +179,35 @@ std::vector<uint32_t> shared_rows(const ContactTable& C, const BondTable& B) {
   return row;
 }
 
-// Before the old contact rows go: every intact bond's normal history, out of its row or its own
-// entry (kernels/bond_normal.hpp); the other bonds have none (zero here).
-std::vector<Vec3> bond_normal_history(const World& world) {
+// Before the old contact rows go: the normal history of every intact bond whose history the
+// merge does not carry (kernels/bond_normal.hpp): its own entry, or its row's normal where its
+// pair is no candidate any more. The others keep theirs in a linear row whose pair is a candidate
+// again, and merge_ball_contacts carries it with the row. source: each candidate pair's old row
+// (old_rows_of). A sparse column, so that a rebuild does not hold a normal for every bond.
+SparseColumn<Vec3> normals_not_carried(const World& world, const std::vector<uint32_t>& source) {
   const auto& C = world.contacts;
   const auto& B = world.bonds;
   const std::vector<uint32_t> row = shared_rows(C, B);
-  std::vector<Vec3> history(B.size());
+  std::vector<uint8_t> carried(C.size(), 0);
+  for (const uint32_t o : source)
+    if (o != kFreshRow) carried[o] = 1;
+  SparseColumn<Vec3> history;
   for (size_t b = 0; b < B.size(); ++b) {
     if (B.state[b] != BondState::Intact) continue;
     const bool in_row = row[b] != kNoBond && normal_in_row(C, B, row[b], static_cast<uint32_t>(b));
-    history[b] = in_row ? C.normal[row[b]] : own_normal(B, b);
+    if (!in_row)
+      history.append(b, own_normal(B, b));
+    else if (!carried[row[b]])
+      history.append(b, C.normal[row[b]]);
   }
   return history;
 }
 
 // The bonds that share the new rows (NeighbourState::contact_bond); the others are lone bonds,
 // each with its own slot. Then every intact bond's normal history goes to its new place: a
-// shared linear row, or the bond's own entry (the new entries replace the old ones).
-void pair_bonds_with_contacts(World& world, const std::vector<Vec3>& history) {
+// shared linear row, or the bond's own entry (the new entries replace the old ones). A history
+// that is not in `moved` (normals_not_carried) is in the new row of the bond's pair already.
+void pair_bonds_with_contacts(World& world, const SparseColumn<Vec3>& moved) {
   auto& C = world.contacts;
   auto& B = world.bonds;
   auto& N = world.neighbours;
@@ -172,16 +215,24 @@ void pair_bonds_with_contacts(World& world, const std::vector<Vec3>& history) {
   N.contact_bond.assign(C.size(), kNoBond);
   N.lone_bonds.clear();
   SparseColumn<Vec3> own;
+  size_t next = 0;  // moved's entries, ascending bonds like b
   for (size_t b = 0; b < B.size(); ++b) {
     if (row[b] == kNoBond)
       N.lone_bonds.push_back(static_cast<uint32_t>(b));
     else
       N.contact_bond[row[b]] = static_cast<uint32_t>(b);
     if (B.state[b] != BondState::Intact) continue;
-    if (row[b] != kNoBond && normal_in_row(C, B, row[b], static_cast<uint32_t>(b)))
-      C.normal[row[b]] = history[b];
-    else
-      own.append(b, history[b]);
+    const bool in_row = row[b] != kNoBond && normal_in_row(C, B, row[b], static_cast<uint32_t>(b));
+    const bool was_moved = next < moved.entries() && moved.rows[next] == b;
+    if (was_moved) {
+      const Vec3& history = moved.values[next++];
+      if (in_row)
+        C.normal[row[b]] = history;
+      else
+        own.append(b, history);
+    } else if (!in_row) {  // carried with its pair's row, which it does not keep it in now
+      own.append(b, C.normal[lower_bound_pair(C, B.i[b], B.j[b])]);
+    }
   }
   B.normal = std::move(own);
 }
@@ -264,10 +315,11 @@ bool update_neighbours(World& world, std::optional<double> moved) {
   }
   PairList pairs;
   find_candidate_pairs(world.particles.position, world.particles.radius, N.skin, pairs);
-  const std::vector<Vec3> bond_normals = bond_normal_history(world);
-  merge_ball_contacts(world, pairs);
+  const std::vector<uint32_t> source = old_rows_of(world.contacts, pairs);
+  const SparseColumn<Vec3> moved_normals = normals_not_carried(world, source);
+  merge_ball_contacts(world, pairs, source);
   merge_wall_contacts(world, N.skin);
-  pair_bonds_with_contacts(world, bond_normals);
+  pair_bonds_with_contacts(world, moved_normals);
   layout_force_store(world);
   N.position_at_build = world.particles.position;
   N.wall_point_at_build = world.walls.point;

@@ -25,13 +25,25 @@ size_t install_bonds(World& world, const BondMaterial& M, double gap_tolerance) 
                    M.tensile_strength != world_material.tensile_strength ||
                    M.cohesion != world_material.cohesion;
   if (own) give_own_strengths(B, world_material);
+  const auto bonded = [&](size_t c) {  // the pair of row c is near enough to bond
+    const uint32_t a = C.i[c], b = C.j[c];
+    return !(norm(P.position[b] - P.position[a]) - (P.radius[a] + P.radius[b]) > gap_tolerance);
+  };
+  // Capacity for exactly the new bonds (and an own normal each), counted first: a million-ball
+  // specimen's columns grown by doubling would hold the old and the new buffer of a column at
+  // once and up to twice the rows.
+  size_t to_add = 0;
+  for (size_t c = 0; c < C.size(); ++c) to_add += bonded(c);
+  reserve_rows(B, B.size() + to_add);
+  B.normal.rows.reserve(B.normal.entries() + to_add);
+  B.normal.values.reserve(B.normal.entries() + to_add);
   size_t added = 0;
   for (size_t c = 0; c < C.size(); ++c) {
+    if (!bonded(c)) continue;
     const uint32_t a = C.i[c], b = C.j[c];
     const Vec3 d = P.position[b] - P.position[a];
     const double dist = norm(d);
     const double R1 = P.radius[a], R2 = P.radius[b];
-    if (dist - (R1 + R2) > gap_tolerance) continue;
     const BondGeometry g = bond_geometry(M.radius_multiplier, R1, R2);
     double tensile = M.tensile_strength, cohesion = M.cohesion;
     if (M.scatter.distribution != StrengthScatter::None) {
@@ -46,7 +58,7 @@ size_t install_bonds(World& world, const BondMaterial& M, double gap_tolerance) 
                Vec3{}, 0.0, Vec3{}, std::optional((1.0 / dist) * d));
     ++added;
   }
-  // The columns grew by doubling; give back the unused capacity (up to half of each column).
+  // Capacity left from before (bonds installed earlier, then removed or grown) goes back.
   shrink_rows_to_fit(B);
   world.neighbours.valid = false;  // new slots: lay out the force store again and
   update_neighbours(world);        // re-estimate dt with the bond stiffnesses before any step

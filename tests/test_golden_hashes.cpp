@@ -36,10 +36,10 @@ struct Golden {
   uint64_t hash;
 };
 constexpr Golden kGolden[] = {
-    {"lattice_box", 0x0ad835becf71997bull},  // 2026-12-17: the merge of the every-step stop rules and monitor
+    {"lattice_box", 0x5f731e62b7c151dbull},  // 2026-12-18: the paper scene steps at 0.95 dt_crit
     {"crushed_block_built", 0x7d1026e2327fc741ull},
     {"crushed_block", 0x9867c6e14531b955ull},
-    {"paper_small", 0x6eaa10ada734ab26ull},  // 2026-12-17: the paper scene in the PFC 4 convention
+    {"paper_small", 0x1aea8715e42effa2ull},  // 2026-12-18: the paper scene steps at 0.95 dt_crit
 };
 
 uint64_t expected(const std::string& scene) {

@@ -118,4 +118,6 @@ TEST_CASE("a bonded packing integrated at the estimate stays bounded", "[analyti
   const double stable = bonded_lattice_speed(1.0, 3000);
   INFO("fastest ball " << stable << " m/s");
   CHECK(stable < 16.0 * start);
+  // The paper scene's factor 0.95 (README "Fewer steps") is 0.95 / 0.8 times the default's step.
+  CHECK(bonded_lattice_speed(0.95 / 0.8, 3000) < 16.0 * start);
 }

@@ -157,6 +157,42 @@ TEST_CASE("density scaling by 100 keeps the test quasi-static: E and the seed-me
   CHECK(peak_sum[1] == Approx(peak_sum[0]).epsilon(0.02));
 }
 
+TEST_CASE("a timestep safety factor of 0.95 against 0.8 leaves E and the seed-mean peak unchanged",
+          "[uniaxial][timestep]") {
+  // The paper scene steps at f = 0.95 of the critical estimate (PFC 4's default is 0.8). The
+  // physics is the same (same masses, same loading rate); only the leapfrog's step changes, whose
+  // error on a resolved mode of frequency omega is of order (omega dt)^2 / 24: the modes that carry
+  // the quasi-static load (omega ~ pi c / H, c ~ 50 m/s at f_rho = 100, H = 3 mm, dt ~ 1e-6 s)
+  // have omega dt ~ 0.05, so E moves by ~1e-4 relative at most, and the stability margin of the
+  // estimate is at least 2 (test_timestep.cpp). The rest is the reordering of bond breaks that any
+  // change of bits brings, bounded as in the density-scaling case above: 0.5 % per seed on E, 2 %
+  // on the mean peak of 3 seeds. Measured on the full-size paper grain, seeds 1-5 (README "Fewer
+  // steps"): E +0.01 %, nu +0.01 %, peak +0.27 % (standard error 0.25 %), breaks +1.1 % (1.3 %).
+  const double factor[2] = {0.8, 0.95}, edge = 3e-3, area = edge * edge;
+  double peak_sum[2] = {0.0, 0.0};
+  for (const uint64_t seed : {11, 12, 13}) {
+    gf::ElasticFit fit[2];
+    uint64_t steps[2] = {0, 0};
+    for (int k = 0; k < 2; ++k) {
+      gf::World w = bonded_cube(seed, edge);
+      gf::LoadingSpec loading;
+      loading.density_scaling = 100.0;
+      loading.timestep_safety_factor = factor[k];
+      const gf::CompressionResult r = gf::run_compression(w, loading, {.area = area, .sample_every = 10});
+      fit[k] = gf::fit_elastic(r.history);
+      REQUIRE(fit[k].valid());
+      peak_sum[k] += r.peak_stress;
+      steps[k] = w.clock.step;
+    }
+    INFO("seed " << seed << ": E " << fit[0].young << " vs " << fit[1].young << ", steps " << steps[0]
+                 << " vs " << steps[1]);
+    CHECK(fit[1].young == Approx(fit[0].young).epsilon(0.005));
+    CHECK(steps[1] < steps[0]);  // the larger factor did step larger
+  }
+  INFO("mean peak " << peak_sum[0] / 3 << " vs " << peak_sum[1] / 3);
+  CHECK(peak_sum[1] == Approx(peak_sum[0]).epsilon(0.02));
+}
+
 TEST_CASE("run_case on the lattice scene writes the run folder and E matches the closed form",
           "[uniaxial][run_case]") {
   const std::filesystem::path dir = gf::test::scratch_root() / "grainfrac_run_case";

@@ -847,10 +847,10 @@ SceneDescription paper_intact_scene() {
   SceneDescription s;  // scene.hpp and materials.hpp defaults are the paper's Tab. 1 and Tab. 3
   s.name = "paper-intact";
   s.output.folder = "runs/paper-intact";
-  s.loading.density_scaling = 100.0;   // quasi-static: changes E and peak < 2 % (test_uniaxial)
-  s.packing.isotropic_stress = 0.1e6;  // P&C 2004 sigma0
-  s.packing.max_settle_steps = 4000;   // the creep at sigma0 cut short (README "Specimen genesis")
-  s.loading.timestep_safety_factor = 0.95;  // 16 % fewer loading steps, results unchanged (README "Fewer steps")
+  s.loading.density_scaling = 100.0;        // quasi-static: changes E and peak < 2 % (test_uniaxial)
+  s.packing.isotropic_stress = 0.1e6;       // P&C 2004 sigma0
+  s.packing.max_settle_steps = 4000;        // the creep at sigma0 cut short (README "Specimen genesis")
+  s.loading.timestep_safety_factor = 0.95;  // 16 % fewer steps (README "Fewer steps")
   s.materials.contact.convention = StiffnessConvention::Pfc4BallSeries;  // the paper's PFC 4
   s.materials.wall.convention = StiffnessConvention::Pfc4BallSeries;     // rigid platens
   s.source_file = "(built-in paper-intact)";

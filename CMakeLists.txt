@@ -96,6 +96,55 @@ message(STATUS "grainfrac: study cases over MPI ranks: ${GRAINFRAC_WITH_MPI} (GR
 
 add_compile_definitions(GRAINFRAC_VERSION="${PROJECT_VERSION}" GRAINFRAC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
+# Precompiled headers: the standard headers (and for the tests Catch2) are parsed once instead of
+# once a file: one header for the layers and the executable (the engine's, which the others
+# reuse: their compile options are the same), one for the tests (README "Two commands": the CPU
+# it saves). Not nlohmann/json or CLI11: loading json's took 0.7 s more a file than the
+# standard ones, more than it saves in the few files that use it, and CLI11's global validators
+# are compiled in every file that sees them. Only standard and third-party headers go in, never
+# one of ours, and <iostream> stays out (its static initialiser would land in every file). The
+# code is the same code: GCC lays out some objects' functions or picks their registers
+# differently (the lab's objects are byte for byte those without, the engine's too but one whose
+# functions come in another order), and the golden state hashes pin the results. Every file still includes what it uses: GRAINFRAC_PCH=OFF
+# builds without, and tools/check_style.sh runs clang-tidy on each file without them. jobs (3
+# files, built without the engine's options) has none.
+option(GRAINFRAC_PCH "Precompile the standard and third-party headers most files include" ON)
+set(GRAINFRAC_PCH_STD <algorithm> <array> <atomic> <chrono> <cmath> <cstddef> <cstdint> <cstdio>
+  <cstdlib> <cstring> <filesystem> <fstream> <functional> <limits> <map> <memory> <numbers>
+  <optional> <random> <set> <span> <sstream> <stdexcept> <string> <string_view> <utility> <vector>)
+# ccache caches a file compiled with a precompiled header only with these sloppiness settings
+# (without them it compiles every such file, uncached); set for this build's calls only, they
+# replace for those calls any sloppiness of the user's ccache configuration.
+if(GRAINFRAC_PCH AND CMAKE_CXX_COMPILER_LAUNCHER MATCHES "ccache$")
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_SLOPPINESS=pch_defines,time_macros
+    ${CMAKE_CXX_COMPILER_LAUNCHER})
+endif()
+# grainfrac_precompile(TARGET HEADER...): TARGET's own header of the standard ones and those given.
+function(grainfrac_precompile target)
+  if(GRAINFRAC_PCH)
+    target_precompile_headers(${target} PRIVATE ${GRAINFRAC_PCH_STD} ${ARGN})
+  endif()
+endfunction()
+# grainfrac_skip_precompiled(FILE...): files GCC compiles without the header. GCC 12 forgets the
+# `#pragma GCC diagnostic ignored` regions of a precompiled header, so in these files libstdc++'s
+# own silencing of its -Warray-bounds and -Wstringop-overflow false positives (char_traits.h,
+# string copies inlined into ours) is lost and -Werror fails. Each was found by a build: such a
+# file fails to build with the header, it is never silently changed.
+function(grainfrac_skip_precompiled)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    list(TRANSFORM ARGN PREPEND ${CMAKE_SOURCE_DIR}/)
+    set_source_files_properties(${ARGN} PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+  endif()
+endfunction()
+# grainfrac_reuse_precompiled(TARGET...): each TARGET uses the engine's header.
+function(grainfrac_reuse_precompiled)
+  if(GRAINFRAC_PCH)
+    foreach(target ${ARGN})
+      target_precompile_headers(${target} REUSE_FROM grainfrac_engine)
+    endforeach()
+  endif()
+endfunction()
+
 # One static library per layer; each links only the layers below it:
 #   engine (ecs, kernels) <- scenes <- lab <- io <- case, studies, calibration;
 #   jobs (threads and MPI ranks, below nothing of ours) <- studies, calibration, diagnosis;
@@ -140,11 +189,16 @@ target_link_libraries(grainfrac_studies PUBLIC grainfrac_io grainfrac_jobs PRIVA
 grainfrac_layer(grainfrac_diagnosis tools/diagnosis)  # measured data set -> the cause of a discrepancy
 target_link_libraries(grainfrac_diagnosis PUBLIC grainfrac_calibration grainfrac_io
   PRIVATE grainfrac_jobs Eigen3::Eigen tomlplusplus::tomlplusplus)
+grainfrac_precompile(grainfrac_engine)
+grainfrac_skip_precompiled(tools/calibration/calibration_cache.cpp tools/calibration/calibration_targets.cpp
+  tools/calibration/measured_data.cpp tests/test_diagnosis.cpp tests/test_joint_planes.cpp)
 
 file(GLOB GRAINFRAC_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tools/commands/*.cpp)
 add_executable(grainfrac ${CMAKE_SOURCE_DIR}/tools/grainfrac_main.cpp ${GRAINFRAC_COMMAND_SOURCES})
 target_link_libraries(grainfrac PRIVATE grainfrac_case grainfrac_calibration grainfrac_studies grainfrac_diagnosis
   CLI11::CLI11)
+grainfrac_reuse_precompiled(grainfrac_scenes grainfrac_lab grainfrac_io grainfrac_case grainfrac_calibration
+  grainfrac_studies grainfrac_diagnosis grainfrac)
 
 enable_testing()
 if(GRAINFRAC_TEST_FILES)
@@ -155,6 +209,9 @@ endif()
 add_executable(grainfrac_tests ${GRAINFRAC_TEST_SOURCES})
 target_link_libraries(grainfrac_tests PRIVATE ${GRAINFRAC_TEST_LAYERS} Catch2::Catch2)
 target_compile_definitions(grainfrac_tests PRIVATE GRAINFRAC_BINARY="$<TARGET_FILE:grainfrac>")
+grainfrac_precompile(grainfrac_tests <catch2/catch.hpp>)
+# The runner defines CATCH_CONFIG_RUNNER before it includes Catch2, which the header must see.
+set_source_files_properties(${CMAKE_SOURCE_DIR}/tests/test_main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 if(grainfrac_case IN_LIST GRAINFRAC_TEST_LAYERS)
   add_dependencies(grainfrac_tests grainfrac)  # the command-line cases run the executable
 endif()

@@ -30,6 +30,19 @@ if [[ ! -f "$build/compile_commands.json" ]]; then
   echo "check_style: $build/compile_commands.json is missing (configure the build first)" >&2
   exit 1
 fi
+# clang-tidy reads a copy of the compile commands without the precompiled headers of the build
+# (CMakeLists.txt, GRAINFRAC_PCH): clang cannot load GCC's, and without the forced include each
+# file is checked as written, so one that leaves out a header it uses fails to compile here. The
+# headers' own compile entries go too, so a file the build leaves out gets a neighbour as before.
+tidy_db=$(mktemp -d)
+trap 'rm -rf "$tidy_db"' EXIT
+jq '[.[] | select(.file | endswith("/cmake_pch.hxx.cxx") | not)
+  | .command |= (gsub(" -Winvalid-pch"; "") | gsub(" -include [^ ]*/cmake_pch[.]hxx"; ""))]' \
+  "$build/compile_commands.json" >"$tidy_db/compile_commands.json"
+if grep -q cmake_pch "$tidy_db/compile_commands.json"; then
+  echo "check_style: a precompiled header is left in the compile commands of $build" >&2
+  exit 1
+fi
 status=0
 for f in "${formatted[@]}"; do
   if ! clang-format-14 --dry-run --Werror "$f"; then
@@ -48,7 +61,7 @@ done
 # -Werror build), which are no finding of the code. Headers: those under this folder only.
 tidy_file() {  # tidy_file CHECKS FILE: prints the findings of FILE, fails if it has any
   local out
-  if ! out=$(clang-tidy-14 --quiet -p "$build" --header-filter="^$PWD/" \
+  if ! out=$(clang-tidy-14 --quiet -p "$tidy_db" --header-filter="^$PWD/" \
     --extra-arg=-Wno-unknown-warning-option --checks="$1" "$2" 2>/dev/null); then
     printf '%s\n' "$out"
     echo "check_style: clang-tidy findings in $2 (checks: .clang-tidy $1)" >&2
@@ -56,7 +69,7 @@ tidy_file() {  # tidy_file CHECKS FILE: prints the findings of FILE, fails if it
   fi
 }
 export -f tidy_file
-export build
+export tidy_db
 checks_of() {  # the check override of a file: the analyzer off unless the file is listed
   if $analyze_all || printf '%s\n' "${analyzed[@]}" | grep -qxF "$1"; then
     echo ""  # no override: .clang-tidy's own set, the analyzer included

@@ -17,6 +17,7 @@ PACKAGES=(
   clang-14 libclang-rt-14-dev  # ASan/UBSan/TSan builds and libFuzzer (tools/test_sanitized.sh)
   dpkg-dev debian-archive-keyring  # apt-get source of onetbb for its TSan build (tools/tsan_onetbb.sh)
   clang-format-14 clang-tidy-14  # style gate (tools/check_style.sh)
+  jq                       # the style gate's compile commands without the precompiled headers
 )
 missing=()
 for p in "${PACKAGES[@]}"; do

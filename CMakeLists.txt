@@ -210,6 +210,11 @@ add_executable(grainfrac_tests ${GRAINFRAC_TEST_SOURCES})
 target_link_libraries(grainfrac_tests PRIVATE ${GRAINFRAC_TEST_LAYERS} Catch2::Catch2)
 target_compile_definitions(grainfrac_tests PRIVATE GRAINFRAC_BINARY="$<TARGET_FILE:grainfrac>")
 grainfrac_precompile(grainfrac_tests <catch2/catch.hpp>)
+# The sanitizer presets compile the layers and the executable as unity files (CMAKE_UNITY_BUILD:
+# eight sources a compile, each header parsed once for them; README "Reliability": the CPU it
+# saves). The tests stay one file a compile: their helpers share names from file to file (scratch,
+# kR), each in its own anonymous namespace, which a unity file would make one namespace.
+set_target_properties(grainfrac_tests PROPERTIES UNITY_BUILD OFF)
 # The runner defines CATCH_CONFIG_RUNNER before it includes Catch2, which the header must see.
 set_source_files_properties(${CMAKE_SOURCE_DIR}/tests/test_main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 if(grainfrac_case IN_LIST GRAINFRAC_TEST_LAYERS)

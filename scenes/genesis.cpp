@@ -19,7 +19,7 @@
 namespace gf {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
+using std::numbers::pi;
 constexpr int kGrowthIncrements = 20;  // half to full radius in 20 geometric increments
 constexpr uint64_t kStepsPerIncrement = 100;
 constexpr uint64_t kCheckEvery = 50;  // steps between equilibrium checks
@@ -69,9 +69,9 @@ struct Placer {
 
 double mean_ball_volume(const PackingSpec& s) {
   const double a = s.radius_min, b = s.radius_min * s.radius_ratio;
-  if (s.porosity_definition == "mean_radius") return 4.0 / 3.0 * kPi * std::pow(0.5 * (a + b), 3);
-  if (b - a <= 0.0) return 4.0 / 3.0 * kPi * a * a * a;
-  return 4.0 / 3.0 * kPi * (b * b * b * b - a * a * a * a) / (4.0 * (b - a));  // <R^3>, uniform R
+  if (s.porosity_definition == "mean_radius") return 4.0 / 3.0 * pi * std::pow(0.5 * (a + b), 3);
+  if (b - a <= 0.0) return 4.0 / 3.0 * pi * a * a * a;
+  return 4.0 / 3.0 * pi * (b * b * b * b - a * a * a * a) / (4.0 * (b - a));  // <R^3>, uniform R
 }
 
 void set_radii(World& w, const std::vector<double>& radius, double scale) {
@@ -369,10 +369,10 @@ size_t bond_and_relieve(World& w, const GrainShape& shape, const PackingSpec& s,
 void report(World& w, const GrainShape& shape, const PackingSpec& s, size_t touching, GenesisReport& rep) {
   rep.balls = w.particles.size();
   double vb = 0.0;
-  for (double r : w.particles.radius) vb += 4.0 / 3.0 * kPi * r * r * r;
+  for (double r : w.particles.radius) vb += 4.0 / 3.0 * pi * r * r * r;
   const double rmean = mean_radius(s, rep);
   rep.porosity_ball_volume = 1.0 - vb / shape.volume;
-  rep.porosity_mean_radius = 1.0 - rep.balls * 4.0 / 3.0 * kPi * rmean * rmean * rmean / shape.volume;
+  rep.porosity_mean_radius = 1.0 - rep.balls * 4.0 / 3.0 * pi * rmean * rmean * rmean / shape.volume;
   rep.coordination = 2.0 * static_cast<double>(touching) / static_cast<double>(rep.balls);
   rep.bonds_per_ball = 2.0 * static_cast<double>(rep.bonds) / static_cast<double>(rep.balls);
   rep.steps = w.clock.step;

@@ -11,7 +11,7 @@
 namespace gf {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
+using std::numbers::pi;
 
 struct Corner {
   double x, y;
@@ -33,20 +33,20 @@ Polygon sub_sector(const RosetteGrainSettings& s) {
   Polygon p;
   p.push_back({rh, 0.0, false});         // ray 0 deg, inner part
   for (int j = 0; j < hole_half; ++j) {  // outer hole, phi = pi .. 0
-    const double phi = kPi - kPi * j / hole_half;
+    const double phi = pi - pi * j / hole_half;
     p.push_back({Rh + rh * std::cos(phi), rh * std::sin(phi), true});
   }
   p.push_back({Rh + rh, 0.0, false});                                    // ray 0 deg, outer part
   const double c1x = s.side * 0.5, c1y = s.side * std::sqrt(3.0) / 2.0;  // corner at 60 deg
-  const double nx = std::cos(kPi / 6), ny = std::sin(kPi / 6);           // face outward normal
+  const double nx = std::cos(pi / 6), ny = std::sin(pi / 6);             // face outward normal
   for (int j = 0; j < half_face; ++j) {                                  // corner .. mid-face
-    const double t = 0.5 * j / half_face, dip = s.scallop_depth * std::sin(kPi * t);
+    const double t = 0.5 * j / half_face, dip = s.scallop_depth * std::sin(pi * t);
     p.push_back({s.side + t * (c1x - s.side) - dip * nx, t * c1y - dip * ny, true});
   }
   const double am = s.side * std::sqrt(3.0) / 2.0 - s.scallop_depth;  // mid-face on the 30 deg ray
   p.push_back({am * nx, am * ny, false});                             // ray 30 deg
   for (int j = 0; j < hole_quarter; ++j) {                            // central hole, 30 .. 0 deg
-    const double a = kPi / 6 - kPi / 6 * j / hole_quarter;
+    const double a = pi / 6 - pi / 6 * j / hole_quarter;
     p.push_back({rh * std::cos(a), rh * std::sin(a), true});
   }
   return p;
@@ -123,14 +123,14 @@ TriangleMesh make_rosette_grain_mesh(const RosetteGrainSettings& s) {
     throw std::invalid_argument("rosette grain: hole segments a multiple of 12, face segments even");
   if (s.hole_circle_radius - rh < rh)
     throw std::invalid_argument("rosette grain: outer holes overlap the central hole");
-  if (rh >= s.hole_circle_radius * std::sin(kPi / 6))
+  if (rh >= s.hole_circle_radius * std::sin(pi / 6))
     throw std::invalid_argument("rosette grain: outer holes overlap each other");
   if (s.hole_circle_radius + rh >= apothem - s.scallop_depth)
     throw std::invalid_argument("rosette grain: outer holes reach the side faces");
   const Polygon base = sub_sector(s);
   MeshBuilder b;
   for (int k = 0; k < 6; ++k) {
-    for (const Polygon& p : {rotated(base, k * kPi / 3), rotated(mirrored(base), k * kPi / 3)}) {
+    for (const Polygon& p : {rotated(base, k * pi / 3), rotated(mirrored(base), k * pi / 3)}) {
       for (const auto& t : ear_clip(p)) {
         const auto& A = p[t[0]];
         const auto& B = p[t[1]];
@@ -166,8 +166,8 @@ std::string rosette_mesh_comment(const RosetteGrainSettings& s) {
 double rosette_section_area(const RosetteGrainSettings& s) {
   const double rh = 0.5 * s.hole_diameter;
   const double hexagon = 1.5 * std::sqrt(3.0) * s.side * s.side;
-  const double scallop = s.scallop_depth * s.side * 2.0 / kPi;  // integral of d sin(pi t) over a side
-  return hexagon - 6.0 * scallop - 7.0 * kPi * rh * rh;
+  const double scallop = s.scallop_depth * s.side * 2.0 / pi;  // integral of d sin(pi t) over a side
+  return hexagon - 6.0 * scallop - 7.0 * pi * rh * rh;
 }
 
 }  // namespace gf

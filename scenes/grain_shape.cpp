@@ -11,13 +11,13 @@
 namespace gf {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
+using std::numbers::pi;
 
 // Regular n-gon of apothem a about the axis, first face normal at angle phase: inward planes.
 std::vector<Plane> polygon_walls(int n, double apothem, double phase) {
   std::vector<Plane> walls;
   for (int k = 0; k < n; ++k) {
-    const double t = phase + 2.0 * kPi * k / n;
+    const double t = phase + 2.0 * pi * k / n;
     const Vec3 out{std::cos(t), std::sin(t), 0.0};
     walls.push_back({apothem * out, -out});
   }
@@ -36,7 +36,7 @@ GrainShape hex_prism(const GrainSpec& s) {
   GrainShape g;
   g.kind = "hex_prism";
   const double apothem = s.side * std::sqrt(3.0) / 2.0;
-  g.side_walls = polygon_walls(6, apothem, kPi / 6.0);     // corners at 0, 60, ... deg: faces at 30
+  g.side_walls = polygon_walls(6, apothem, pi / 6.0);      // corners at 0, 60, ... deg: faces at 30
   g.vessel_area = 1.5 * std::sqrt(3.0) * s.side * s.side;  // (3 sqrt 3 / 2) s^2
   g.lo = {-s.side, -apothem, 0.0};
   g.hi = {s.side, apothem, s.height};
@@ -51,7 +51,7 @@ GrainShape hex_prism(const GrainSpec& s) {
         throw std::invalid_argument("a perforation reaches outside the hexagon");
     if (s.hole_circle_radius < 2.0 * rh)
       throw std::invalid_argument("perforations overlap (hole circle radius < hole diameter)");
-    g.cross_section -= 7.0 * kPi * rh * rh;
+    g.cross_section -= 7.0 * pi * rh * rh;
   }
   g.volume = g.cross_section * s.height;
   const auto walls = g.side_walls;
@@ -71,10 +71,10 @@ GrainShape cylinder(const GrainSpec& s) {
   g.kind = "cylinder";
   constexpr int kSides = 24;  // circumscribed 24-gon vessel; carving gives the round face
   g.side_walls = polygon_walls(kSides, s.radius, 0.0);
-  g.vessel_area = kSides * s.radius * s.radius * std::tan(kPi / kSides);
+  g.vessel_area = kSides * s.radius * s.radius * std::tan(pi / kSides);
   g.lo = {-s.radius, -s.radius, 0.0};
   g.hi = {s.radius, s.radius, s.height};
-  g.cross_section = kPi * s.radius * s.radius;
+  g.cross_section = pi * s.radius * s.radius;
   g.volume = g.cross_section * s.height;
   const double r = s.radius, h = s.height;
   g.signed_distance = [r, h](const Vec3& x) { return std::max({std::hypot(x.x, x.y) - r, -x.z, x.z - h}); };
@@ -107,7 +107,7 @@ GrainShape box(const GrainSpec& s) {
 std::vector<Vec3> perforation_centres(const GrainSpec& s) {
   std::vector<Vec3> c{{0.0, 0.0, 0.0}};
   for (int k = 0; k < 6; ++k) {
-    const double t = s.hole_angle + kPi / 3.0 * k;
+    const double t = s.hole_angle + pi / 3.0 * k;
     c.push_back({s.hole_circle_radius * std::cos(t), s.hole_circle_radius * std::sin(t), 0.0});
   }
   return c;

@@ -1,4 +1,4 @@
-// generated_datasets.hpp: measured data sets (/work/shared/specs/measured-data.md layout:
+// generated_datasets.hpp: measured data sets (../shared/specs/measured-data.md layout:
 // dataset.toml and one CSV curve per test) generated for the diagnosis tests, each hiding one
 // effect (hidden_effects.hpp) in DEM curves of small specimens (dem_base_curves.hpp).
 //

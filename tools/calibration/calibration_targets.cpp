@@ -17,14 +17,6 @@ namespace {
 
 const std::set<std::string> kKeys = {"modulus_mpa", "poisson", "peak_mpa"};
 
-std::string where(const std::filesystem::path& file, int line) {
-  return file.string() + (line > 0 ? ":" + std::to_string(line) : std::string());
-}
-
-[[noreturn]] void fail(const std::filesystem::path& file, int line, const std::string& what) {
-  throw DataError(where(file, line) + ": " + what);
-}
-
 void check_plausible(CalibrationTargets& out, const std::string& at, const std::string& key, double mpa) {
   std::string w = pa_for_mpa_warning(at, key, mpa);
   if (!w.empty()) out.warnings.push_back(std::move(w));
@@ -33,7 +25,8 @@ void check_plausible(CalibrationTargets& out, const std::string& at, const std::
 // A target value in SI units: finite in the file and after the conversion (1e305 MPa is not).
 double target_value(const std::filesystem::path& file, int line, const std::string& key, double x) {
   const double si = key == "poisson" ? x : x * 1e6;
-  if (!std::isfinite(si)) fail(file, line, "key '" + key + "': expected a finite number (also in SI units)");
+  if (!std::isfinite(si))
+    fail_data(file, line, "key '" + key + "': expected a finite number (also in SI units)");
   return si;
 }
 
@@ -50,7 +43,7 @@ void set_target(CalibrationTargets& t, const std::string& key, double x) {
 std::string read_text(const std::filesystem::path& file, const std::string& what) {
   std::string why;
   std::optional<std::string> text = read_input_file(file, kMaxTextInputBytes, what, why);
-  if (!text) fail(file, 0, why);
+  if (!text) fail_data(file, 0, why);
   return std::move(*text);
 }
 
@@ -68,11 +61,11 @@ MacroProperties test_targets(const MeasuredDataset& d, const MeasuredTest& t, bo
   }
   const CurveFeatures f = curve_features(lab_curve_of(*t.curve));
   if (!f.valid)
-    fail(t.curve->file, 0,
-         "test '" + t.id +
-             "': fewer than 3 rows between 20 % and 50 % of the peak "
-             "before it: no modulus (dataset " +
-             d.toml_file.string() + ")");
+    fail_data(t.curve->file, 0,
+              "test '" + t.id +
+                  "': fewer than 3 rows between 20 % and 50 % of the peak "
+                  "before it: no modulus (dataset " +
+                  d.toml_file.string() + ")");
   has_poisson = f.poisson.has_value();
   return {f.modulus, f.poisson.value_or(0.0), f.peak};
 }
@@ -108,26 +101,26 @@ CalibrationTargets from_dataset(const std::filesystem::path& path) {
 CalibrationTargets from_toml(const std::filesystem::path& file, const toml::table& root) {
   for (auto&& [k, v] : root)
     if (k.str() != "targets")
-      fail(file, static_cast<int>(v.source().begin.line),
-           "unknown key '" + std::string(k.str()) + "' (a targets file has only a [targets] table)");
+      fail_data(file, static_cast<int>(v.source().begin.line),
+                "unknown key '" + std::string(k.str()) + "' (a targets file has only a [targets] table)");
   const toml::table* t = root["targets"].as_table();
-  if (!t) fail(file, 0, "missing [targets] table (modulus_mpa, poisson, peak_mpa)");
+  if (!t) fail_data(file, 0, "missing [targets] table (modulus_mpa, poisson, peak_mpa)");
   CalibrationTargets out;
   for (auto&& [k, v] : *t) {
     const int line = static_cast<int>(v.source().begin.line);
     const std::string key(k.str());
     if (!kKeys.count(key))
-      fail(file, line, "[targets]: unknown key '" + key + "' (allowed: modulus_mpa, poisson, peak_mpa)");
-    if (!v.is_number()) fail(file, line, "[targets]: key '" + key + "': expected a number");
+      fail_data(file, line, "[targets]: unknown key '" + key + "' (allowed: modulus_mpa, poisson, peak_mpa)");
+    if (!v.is_number()) fail_data(file, line, "[targets]: key '" + key + "': expected a number");
     const double raw = v.value<double>().value();
     const double x = target_value(file, line, key, raw);
     set_target(out, key, x);
-    if (key != "poisson") check_plausible(out, where(file, line) + ": [targets]", key, raw);
+    if (key != "poisson") check_plausible(out, data_location(file, line) + ": [targets]", key, raw);
   }
   for (const char* req : {"modulus_mpa", "peak_mpa"})
     if (!t->contains(req))
-      fail(file, static_cast<int>(t->source().begin.line),
-           std::string("[targets]: missing required key '") + req + "'");
+      fail_data(file, static_cast<int>(t->source().begin.line),
+                std::string("[targets]: missing required key '") + req + "'");
   out.source = file.string();
   return out;
 }
@@ -143,24 +136,24 @@ CalibrationTargets from_json(const std::filesystem::path& file) {
   } catch (const nlohmann::json::parse_error& e) {
     const size_t at = std::min<size_t>(e.byte > 0 ? e.byte - 1 : 0, text.size());
     const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n');
-    fail(file, static_cast<int>(line), std::string("JSON syntax error (") + expected + ")");
+    fail_data(file, static_cast<int>(line), std::string("JSON syntax error (") + expected + ")");
   } catch (const nlohmann::json::exception&) {  // a number beyond the double range (1e999)
-    fail(file, 0, "JSON: a number beyond the double range (expected finite numbers)");
+    fail_data(file, 0, "JSON: a number beyond the double range (expected finite numbers)");
   }
-  if (!j.is_object()) fail(file, 0, expected);
+  if (!j.is_object()) fail_data(file, 0, expected);
   CalibrationTargets out;
   for (const auto& [key, v] : j.items()) {
     if (!kKeys.count(key))
-      fail(file, 0, "unknown key '" + key + "' (allowed: modulus_mpa, poisson, peak_mpa)");
+      fail_data(file, 0, "unknown key '" + key + "' (allowed: modulus_mpa, poisson, peak_mpa)");
     if (!v.is_number())
-      fail(file, 0, "key '" + key + "': expected a number, got a JSON " + std::string(v.type_name()));
+      fail_data(file, 0, "key '" + key + "': expected a number, got a JSON " + std::string(v.type_name()));
     const double raw = v.get<double>();
     const double x = target_value(file, 0, key, raw);
     set_target(out, key, x);
     if (key != "poisson") check_plausible(out, file.string(), key, raw);
   }
   for (const char* req : {"modulus_mpa", "peak_mpa"})
-    if (!j.contains(req)) fail(file, 0, std::string("missing required key '") + req + "'");
+    if (!j.contains(req)) fail_data(file, 0, std::string("missing required key '") + req + "'");
   out.source = file.string();
   return out;
 }
@@ -170,16 +163,16 @@ CalibrationTargets from_json(const std::filesystem::path& file) {
 CalibrationTargets read_calibration_targets(const std::filesystem::path& path) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) return from_dataset(path);
-  if (!std::filesystem::exists(path, ec)) fail(path, 0, "targets file not found");
+  if (!std::filesystem::exists(path, ec)) fail_data(path, 0, "targets file not found");
   if (path.extension() == ".json") return from_json(path);
   if (path.extension() != ".toml")
-    fail(path, 0, "expected a .toml or .json targets file or a data-set folder");
+    fail_data(path, 0, "expected a .toml or .json targets file or a data-set folder");
   toml::table root;
   try {
     root = toml::parse(read_text(path, "a TOML targets file"), path.string());
   } catch (const toml::parse_error& e) {
-    fail(path, static_cast<int>(e.source().begin.line),
-         std::string("TOML syntax: ") + std::string(e.description()));
+    fail_data(path, static_cast<int>(e.source().begin.line),
+              std::string("TOML syntax: ") + std::string(e.description()));
   }
   if (root.contains("dataset")) return from_dataset(path);
   return from_toml(path, root);

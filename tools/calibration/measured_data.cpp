@@ -14,11 +14,16 @@
 #include "scenes/input_file.hpp"
 
 namespace gf {
-namespace {
 
-[[noreturn]] void fail(const std::filesystem::path& file, int line, const std::string& what) {
-  throw DataError(file.string() + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": " + what);
+std::string data_location(const std::filesystem::path& file, int line) {
+  return file.string() + (line > 0 ? ":" + std::to_string(line) : std::string());
 }
+
+[[noreturn]] void fail_data(const std::filesystem::path& file, int line, const std::string& what) {
+  throw DataError(data_location(file, line) + ": " + what);
+}
+
+namespace {
 
 int line_of(const toml::node& n) { return static_cast<int>(n.source().begin.line); }
 
@@ -34,8 +39,8 @@ class StrictTable {
       if (allowed.count(std::string(k.str()))) continue;
       std::string list;
       for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-      fail(file_, line_of(v),
-           where_ + ": unknown key '" + std::string(k.str()) + "' (allowed: " + list + ")");
+      fail_data(file_, line_of(v),
+                where_ + ": unknown key '" + std::string(k.str()) + "' (allowed: " + list + ")");
     }
   }
   bool has(const char* key) const { return t_.contains(key); }
@@ -77,10 +82,10 @@ class StrictTable {
       n.visit([&](auto&& v) { got << v; });
     else
       got << "a " << n.type();
-    fail(file_, line_of(n), where_ + ": key '" + key + "': expected " + expected + ", got " + got.str());
+    fail_data(file_, line_of(n), where_ + ": key '" + key + "': expected " + expected + ", got " + got.str());
   }
   [[noreturn]] void missing(const char* key, const std::string& expected) const {
-    fail(file_, line_, where_ + ": missing required key '" + key + "' (" + expected + ")");
+    fail_data(file_, line_, where_ + ": missing required key '" + key + "' (" + expected + ")");
   }
   const std::filesystem::path& file() const { return file_; }
   const std::string& where() const { return where_; }
@@ -103,21 +108,21 @@ MeasuredSpecimen read_specimen(const StrictTable& t) {
   MeasuredSpecimen s;
   s.shape = t.text("shape", true);
   if (s.shape != "hex_prism" && s.shape != "cylinder")
-    fail(t.file(), t.line(),
-         t.where() + ": key 'shape': expected \"hex_prism\" or \"cylinder\", got \"" + s.shape + "\"");
+    fail_data(t.file(), t.line(),
+              t.where() + ": key 'shape': expected \"hex_prism\" or \"cylinder\", got \"" + s.shape + "\"");
   s.height_mm = *t.number("height_mm", true, "a positive length in mm", 0.0, kInf, true);
   const bool hex = s.shape == "hex_prism";
   if (auto v = t.number("side_mm", hex, "a positive length in mm", 0.0, kInf, true)) s.side_mm = *v;
   if (auto v = t.number("diameter_mm", !hex, "a positive length in mm", 0.0, kInf, true)) s.diameter_mm = *v;
   if (auto v = t.number("holes", false, "0 or 7", 0.0, 7.0)) {
-    if (*v != 0.0 && *v != 7.0) fail(t.file(), t.line(), t.where() + ": key 'holes': expected 0 or 7");
+    if (*v != 0.0 && *v != 7.0) fail_data(t.file(), t.line(), t.where() + ": key 'holes': expected 0 or 7");
     if (!hex && *v != 0.0)
-      fail(t.file(), t.line(), t.where() + ": key 'holes': perforations need shape = \"hex_prism\"");
+      fail_data(t.file(), t.line(), t.where() + ": key 'holes': perforations need shape = \"hex_prism\"");
     s.holes = static_cast<int>(*v);
   }
   if (auto v = t.number("hole_diameter_mm", false, "a length >= 0 in mm", 0.0, kInf)) s.hole_diameter_mm = *v;
   if (s.holes == 7 && s.hole_diameter_mm <= 0.0)
-    fail(t.file(), t.line(), t.where() + ": holes = 7 needs hole_diameter_mm > 0");
+    fail_data(t.file(), t.line(), t.where() + ": holes = 7 needs hole_diameter_mm > 0");
   return s;
 }
 
@@ -145,7 +150,7 @@ std::string_view without_bom(std::string_view text) {
 std::string read_whole(const std::filesystem::path& file, uint64_t max_bytes, const std::string& what) {
   std::string why;
   std::optional<std::string> text = read_input_file(file, max_bytes, what, why);
-  if (!text) fail(file, 0, why);
+  if (!text) fail_data(file, 0, why);
   return std::move(*text);
 }
 
@@ -185,21 +190,22 @@ MeasuredCurve parse_measured_curve(std::string_view text, const std::filesystem:
         for (size_t k = 0; k < known.size(); ++k)
           if (known[k] == name) idx = static_cast<int>(k);
         if (idx < 0)
-          fail(csv, number,
-               "the header's field " + std::to_string(col + 1) +
-                   " is not a column name (expected a header of axial_strain, axial_stress_mpa, "
-                   "lateral_strain, cracks: a curve CSV of the measured-data contract)");
-        if (!seen.insert(idx).second) fail(csv, number, "column '" + name + "' appears twice");
+          fail_data(csv, number,
+                    "the header's field " + std::to_string(col + 1) +
+                        " is not a column name (expected a header of axial_strain, axial_stress_mpa, "
+                        "lateral_strain, cracks: a curve CSV of the measured-data contract)");
+        if (!seen.insert(idx).second) fail_data(csv, number, "column '" + name + "' appears twice");
         column_of.push_back(idx);
       }
       for (int req : {0, 1})  // axial_strain, axial_stress_mpa
-        if (!seen.count(req)) fail(csv, number, "missing required column '" + known[req] + "' in the header");
+        if (!seen.count(req))
+          fail_data(csv, number, "missing required column '" + known[req] + "' in the header");
       continue;
     }
     if (cells.size() != column_of.size())
-      fail(csv, number,
-           "expected " + std::to_string(column_of.size()) + " comma-separated values, got " +
-               std::to_string(cells.size()));
+      fail_data(csv, number,
+                "expected " + std::to_string(column_of.size()) + " comma-separated values, got " +
+                    std::to_string(cells.size()));
     for (size_t k = 0; k < cells.size(); ++k) {
       double v = 0.0;
       const auto* end = cells[k].data() + cells[k].size();
@@ -207,18 +213,18 @@ MeasuredCurve parse_measured_curve(std::string_view text, const std::filesystem:
       const bool mpa = column_of[k] == 1;  // axial_stress_mpa: finite in Pa too
       if (cells[k].empty() || r.ec != std::errc() || r.ptr != end || !std::isfinite(v) ||
           (mpa && !(std::fabs(v) <= kMaxMpa)))
-        fail(csv, number,
-             "column '" + known[column_of[k]] + "': expected a finite decimal number" +
-                 (mpa ? " (finite in Pa)" : ""));
+        fail_data(csv, number,
+                  "column '" + known[column_of[k]] + "': expected a finite decimal number" +
+                      (mpa ? " (finite in Pa)" : ""));
       std::vector<double>* col[] = {&c.axial_strain, &c.axial_stress_mpa, &c.lateral_strain, &c.cracks};
       col[column_of[k]]->push_back(v);
     }
     const size_t n = c.axial_strain.size();
     if (n >= 2 && c.axial_strain[n - 1] < c.axial_strain[n - 2])
-      fail(csv, number, "axial_strain decreases (rows must be in increasing axial strain)");
+      fail_data(csv, number, "axial_strain decreases (rows must be in increasing axial strain)");
   }
-  if (column_of.empty()) fail(csv, 0, "no header line (expected e.g. 'axial_strain,axial_stress_mpa')");
-  if (c.axial_strain.size() < 2) fail(csv, 0, "a curve needs at least 2 data rows");
+  if (column_of.empty()) fail_data(csv, 0, "no header line (expected e.g. 'axial_strain,axial_stress_mpa')");
+  if (c.axial_strain.size() < 2) fail_data(csv, 0, "a curve needs at least 2 data rows");
   return c;
 }
 
@@ -269,8 +275,8 @@ MeasuredDataset parse_measured_dataset(std::string_view text, const std::filesys
   try {
     root = toml::parse(without_bom(text), d.toml_file.string());
   } catch (const toml::parse_error& e) {
-    fail(d.toml_file, static_cast<int>(e.source().begin.line),
-         std::string("TOML syntax: ") + std::string(e.description()));
+    fail_data(d.toml_file, static_cast<int>(e.source().begin.line),
+              std::string("TOML syntax: ") + std::string(e.description()));
   }
   const StrictTable top(root, d.toml_file, "top level", 0);
   top.allow_only({"dataset", "test"});
@@ -282,9 +288,9 @@ MeasuredDataset parse_measured_dataset(std::string_view text, const std::filesys
   d.reference = dataset.text("reference", false);
 
   const toml::node* tests = root.get("test");
-  if (!tests) fail(d.toml_file, 0, "no [[test]] entry (a data set needs at least one test)");
+  if (!tests) fail_data(d.toml_file, 0, "no [[test]] entry (a data set needs at least one test)");
   if (!tests->is_array_of_tables())
-    fail(d.toml_file, line_of(*tests), "'test' must be an array of tables: write [[test]]");
+    fail_data(d.toml_file, line_of(*tests), "'test' must be an array of tables: write [[test]]");
   std::set<std::string> ids;
   int index = 0;
   for (const auto& node : *tests->as_array()) {
@@ -296,12 +302,14 @@ MeasuredDataset parse_measured_dataset(std::string_view text, const std::filesys
     r.allow_only({"id", "kind", "curve", "platen_speed_m_s", "temperature_c", "role", "specimen", "summary"});
     t.id = r.text("id", true);
     if (t.id.empty() || !ids.insert(t.id).second)
-      fail(d.toml_file, t.line,
-           r.where() + ": key 'id': expected a non-empty id unique in the data set, got \"" + t.id + "\"");
+      fail_data(
+          d.toml_file, t.line,
+          r.where() + ": key 'id': expected a non-empty id unique in the data set, got \"" + t.id + "\"");
     const StrictTable named(tt, d.toml_file, "[[test]] '" + t.id + "'", t.line);
     t.kind = named.text("kind", true);
     if (t.kind != "ucs")
-      fail(d.toml_file, t.line, named.where() + ": key 'kind': expected \"ucs\", got \"" + t.kind + "\"");
+      fail_data(d.toml_file, t.line,
+                named.where() + ": key 'kind': expected \"ucs\", got \"" + t.kind + "\"");
     t.platen_speed_m_s = *named.number("platen_speed_m_s", true, "a positive speed in m/s", 0.0, kInf, true);
     // Above absolute zero and below 1000 C: no propellant or polymer specimen is a solid near
     // 1000 C, and an unbounded temperature (1e308 C was accepted) put the temperature law's
@@ -310,8 +318,9 @@ MeasuredDataset parse_measured_dataset(std::string_view text, const std::filesys
                                     -273.15, kMaxTemperatureC, true, true);
     t.role = named.text("role", false);
     if (named.has("role") && t.role != "calibrate" && t.role != "validate")
-      fail(d.toml_file, t.line,
-           named.where() + ": key 'role': expected \"calibrate\" or \"validate\", got \"" + t.role + "\"");
+      fail_data(
+          d.toml_file, t.line,
+          named.where() + ": key 'role': expected \"calibrate\" or \"validate\", got \"" + t.role + "\"");
     const toml::table* spec = named.table("specimen", true);
     t.specimen =
         read_specimen(StrictTable(*spec, d.toml_file, "[test.specimen] of '" + t.id + "'", line_of(*spec)));
@@ -319,18 +328,18 @@ MeasuredDataset parse_measured_dataset(std::string_view text, const std::filesys
     if (!std::isnormal(strain_rate)) {
       std::ostringstream got;
       got << "2 x " << t.platen_speed_m_s << " m/s over " << t.specimen.height_mm << " mm";
-      fail(d.toml_file, t.line,
-           named.where() +
-               ": key 'platen_speed_m_s': expected a speed whose strain rate 2 v / height is a finite "
-               "number > 0 (a normal double), got " +
-               got.str());
+      fail_data(d.toml_file, t.line,
+                named.where() +
+                    ": key 'platen_speed_m_s': expected a speed whose strain rate 2 v / height is a finite "
+                    "number > 0 (a normal double), got " +
+                    got.str());
     }
     if (const toml::table* sum = named.table("summary", false))
       t.summary =
           read_summary(StrictTable(*sum, d.toml_file, "[test.summary] of '" + t.id + "'", line_of(*sum)));
     if (named.has("curve")) t.curve = read_curve(d.folder / named.text("curve", true));
     if (!t.curve && !t.summary)
-      fail(d.toml_file, t.line, named.where() + ": needs a 'curve' file or a [test.summary] (or both)");
+      fail_data(d.toml_file, t.line, named.where() + ": needs a 'curve' file or a [test.summary] (or both)");
     d.tests.push_back(std::move(t));
   }
   return d;

@@ -1,4 +1,4 @@
-// measured_data.hpp: reader for measured data sets (/work/shared/specs/measured-data.md): a
+// measured_data.hpp: reader for measured data sets (../shared/specs/measured-data.md): a
 // folder with dataset.toml ([dataset], [[test]] with [test.specimen], optional [test.summary])
 // and CSV curve files. Everything the contract allows is accepted; everything else (a missing
 // or misspelt key, a wrong type, a bad value, a malformed CSV row) throws DataError naming the
@@ -22,6 +22,11 @@ namespace gf {
 struct DataError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
+
+// "FILE:LINE" (line > 0) or "FILE": where a data-set or targets message points.
+std::string data_location(const std::filesystem::path& file, int line);
+// Throws DataError("FILE:LINE: what").
+[[noreturn]] void fail_data(const std::filesystem::path& file, int line, const std::string& what);
 
 struct MeasuredSpecimen {
   std::string shape;  // "hex_prism" | "cylinder"

@@ -11,13 +11,13 @@
 namespace gf {
 namespace {
 
-struct Plane {
+struct PointNormal {
   Vec3 point, normal;
 };
 
-double distance(const Plane& p, const Vec3& x) { return std::abs(dot(x - p.point, p.normal)); }
+double distance(const PointNormal& p, const Vec3& x) { return std::abs(dot(x - p.point, p.normal)); }
 
-std::vector<size_t> band_of(const Plane& p, std::span<const CrackRecord> cracks, double h) {
+std::vector<size_t> band_of(const PointNormal& p, std::span<const CrackRecord> cracks, double h) {
   std::vector<size_t> band;
   for (size_t k = 0; k < cracks.size(); ++k)
     if (distance(p, cracks[k].position) <= h) band.push_back(k);
@@ -59,10 +59,10 @@ double quantile_span(std::vector<double> v) {
   return at(0.95) - at(0.05);
 }
 
-Plane best_ransac_plane(std::span<const CrackRecord> cracks, double h, const PlaneFitSettings& s) {
+PointNormal best_ransac_plane(std::span<const CrackRecord> cracks, double h, const PlaneFitSettings& s) {
   std::mt19937_64 rng(s.seed);
   const size_t n = cracks.size();
-  Plane best{};
+  PointNormal best{};
   size_t best_count = 0;
   for (int t = 0; t < s.trials; ++t) {
     const size_t a = rng() % n, b = rng() % n, c = rng() % n;
@@ -71,7 +71,7 @@ Plane best_ransac_plane(std::span<const CrackRecord> cracks, double h, const Pla
     const Vec3 nrm = cross(ab, ac);
     const double len = norm(nrm);
     if (len <= 1e-12 * norm2(ab) + 1e-300) continue;  // collinear triple
-    const Plane trial{cracks[a].position, (1.0 / len) * nrm};
+    const PointNormal trial{cracks[a].position, (1.0 / len) * nrm};
     size_t count = 0;
     for (const auto& cr : cracks) count += distance(trial, cr.position) <= h;
     if (count > best_count) {
@@ -109,12 +109,12 @@ FracturePlane fit_fracture_plane(std::span<const CrackRecord> cracks, std::span<
     for (const auto& c : cracks) mean_size += c.size;
     h = 3.0 * mean_size / static_cast<double>(cracks.size());
   }
-  Plane plane = best_ransac_plane(cracks, h, s);
+  PointNormal plane = best_ransac_plane(cracks, h, s);
   if (norm2(plane.normal) == 0.0) return out;
   std::vector<size_t> band = band_of(plane, cracks, h);
   for (int r = 0; r < s.refinements && band.size() >= 3; ++r) {
     const Principal p = principal_axes(cracks, band);
-    const Plane refined{p.centroid, p.axis[0]};
+    const PointNormal refined{p.centroid, p.axis[0]};
     std::vector<size_t> next = band_of(refined, cracks, h);
     if (next.size() < band.size()) break;  // refinement must not lose the band
     plane = refined;

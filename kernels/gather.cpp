@@ -1,8 +1,7 @@
 // gather.cpp: phase 2 of force accumulation. Each particle sums its incident interaction slots
 // through the CSR list in ascending slot order (fixed by the data, so bitwise identical at any
 // thread count). Wall resultants are summed serially in wall-contact order.
-#include <tbb/parallel_for.h>
-
+#include "kernels/row_loops.hpp"
 #include "kernels/systems.hpp"
 
 namespace gf {
@@ -10,7 +9,7 @@ namespace gf {
 void gather_forces(World& world) {
   auto& P = world.particles;
   const auto& S = world.store;
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, P.size(), 2048), [&](const auto& range) {
+  for_row_chunks(0, P.size(), 2048, [&](const auto& range) {
     for (size_t p = range.begin(); p != range.end(); ++p) {
       Vec3 f, t;
       for (uint32_t e = S.offset[p]; e != S.offset[p + 1]; ++e) {

@@ -10,10 +10,8 @@
 #include <optional>
 #include <vector>
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_reduce.h>
-
 #include "kernels/displacement_max.hpp"
+#include "kernels/row_loops.hpp"
 #include "kernels/systems.hpp"
 
 namespace gf {
@@ -39,8 +37,8 @@ double advance(World& world, const std::vector<Vec3>& built) {
   const double dt = world.clock.dt;
   const double alpha = world.integration.local_damping;
   const Vec3 g = world.integration.gravity;
-  const double max2 = tbb::parallel_reduce(
-      tbb::blocked_range<size_t>(0, P.size(), 2048), 0.0,
+  const double max2 = reduce_row_chunks(
+      size_t{0}, P.size(), 2048, 0.0,
       [&](const auto& range, double m) {
         DisplacementMax task{m, m == m};
         for (size_t p = range.begin(); p != range.end(); ++p) {

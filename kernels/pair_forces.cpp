@@ -10,11 +10,10 @@
 #include <algorithm>
 #include <mutex>
 
-#include <tbb/parallel_for.h>
-
 #include "kernels/bond_normal.hpp"
 #include "kernels/pair_lanes.hpp"
 #include "kernels/pair_row.hpp"
+#include "kernels/row_loops.hpp"
 #include "kernels/systems.hpp"
 
 namespace gf {
@@ -57,11 +56,11 @@ void compute_pair_forces(World& world) {
   world.bonds_broken_this_step.clear();
   const auto& lone_bonds = world.neighbours.lone_bonds;
   const size_t width = lanes::width(), blocks = (C.size() + width - 1) / width;
-  const size_t grain = 1024 / width;  // blocks of about 1024 rows per task
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, blocks, grain),
-                    [&](const auto& range) { lanes::pair_blocks(world, range.begin(), range.end()); });
+  const size_t grain = 1024 / width;  // chunks of at least about 1024 rows
+  for_row_chunks(0, blocks, grain,
+                 [&](const auto& range) { lanes::pair_blocks(world, range.begin(), range.end()); });
   const bool rated = rate_law_on(world.materials.bond.rate);
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, lone_bonds.size(), 256), [&](const auto& range) {
+  for_row_chunks(0, lone_bonds.size(), 256, [&](const auto& range) {
     if (rated)
       lone_bond_forces<true>(world, range.begin(), range.end());
     else

@@ -5,10 +5,9 @@
 // torque into the contact's slot. With a seating closure (World::materials.wall, [extensions.
 // seating]) the overlap passes through the soft toe first; without one the law is unchanged.
 // A candidate that does not touch its facet gets the law's zero force without evaluating it.
-#include <tbb/parallel_for.h>
-
 #include "kernels/contact_frame.hpp"
 #include "kernels/linear_contact.hpp"
+#include "kernels/row_loops.hpp"
 #include "kernels/systems.hpp"
 
 namespace gf {
@@ -22,7 +21,7 @@ void compute_wall_forces(World& world) {
   const size_t base = S.wall_begin;
   const double closure = world.materials.wall.seating_closure;
   const double softness = world.materials.wall.seating_softness;
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, C.size(), 1024), [&](const auto& range) {
+  for_row_chunks(0, C.size(), 1024, [&](const auto& range) {
     for (size_t c = range.begin(); c != range.end(); ++c) {
       const uint32_t a = C.ball[c], w = C.wall[c];
       const Vec3 x1 = P.position[a];

@@ -1,7 +1,7 @@
 // row_loops.hpp: the loops of every step over rows (balls, pair blocks). With more than one
 // thread they are TBB loops. On one thread (`-t 1`, as a study's, calibration's or diagnosis's
 // cases run, or a one-thread arena) the body runs once on the whole range: TBB would still split
-// it into tasks and run them one after the other, which cost about 5 % of the step
+// it into tasks and run them one after the other, which cost about 4 % of the step at paper size
 // (bench/RESULTS.md section 17). The results are the same either way: each row is written by one
 // body, and the reductions are exact (a maximum).
 #pragma once

@@ -105,8 +105,8 @@ add_compile_definitions(GRAINFRAC_VERSION="${PROJECT_VERSION}" GRAINFRAC_SOURCE_
 # one of ours, and <iostream> stays out (its static initialiser would land in every file). The
 # code is the same code: GCC lays out some objects' functions or picks their registers
 # differently (the lab's objects are byte for byte those without, the engine's too but one whose
-# functions come in another order), and the golden state hashes pin the results. Every file still includes what it uses: GRAINFRAC_PCH=OFF
-# builds without, and tools/check_style.sh runs clang-tidy on each file without them. jobs (3
+# functions come in another order), and the golden state hashes pin the results. Every file
+# still includes what it uses: GRAINFRAC_PCH=OFF builds without, and tools/check_style.sh runs clang-tidy on each file without them. jobs (3
 # files, built without the engine's options) has none.
 option(GRAINFRAC_PCH "Precompile the standard and third-party headers most files include" ON)
 set(GRAINFRAC_PCH_STD <algorithm> <array> <atomic> <chrono> <cmath> <cstddef> <cstdint> <cstdio>

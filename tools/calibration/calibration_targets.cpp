@@ -40,13 +40,6 @@ void set_target(CalibrationTargets& t, const std::string& key, double x) {
     t.poisson = x;
 }
 
-std::string read_text(const std::filesystem::path& file, const std::string& what) {
-  std::string why;
-  std::optional<std::string> text = read_input_file(file, kMaxTextInputBytes, what, why);
-  if (!text) fail_data(file, 0, why);
-  return std::move(*text);
-}
-
 // A test's E, nu and peak: its [test.summary] if given (finite in SI units, a warning in `out`
 // where a value looks like Pa under a key in MPa), else read off its curve (curve_features.hpp:
 // the runs' own 20-50 % least squares, nu from lateral_strain).
@@ -128,7 +121,7 @@ CalibrationTargets from_toml(const std::filesystem::path& file, const toml::tabl
 // The parser's own messages are not repeated: they quote what they last read, up to a whole
 // string of the file (which may be anything: a secret, a binary); its line is told instead.
 CalibrationTargets from_json(const std::filesystem::path& file) {
-  const std::string text = read_text(file, "a JSON targets file");
+  const std::string text = read_data_file(file, kMaxTextInputBytes, "a JSON targets file");
   const char* const expected = "expected a JSON object {\"modulus_mpa\": ..., \"peak_mpa\": ...}";
   nlohmann::json j;
   try {
@@ -169,7 +162,7 @@ CalibrationTargets read_calibration_targets(const std::filesystem::path& path) {
     fail_data(path, 0, "expected a .toml or .json targets file or a data-set folder");
   toml::table root;
   try {
-    root = toml::parse(read_text(path, "a TOML targets file"), path.string());
+    root = toml::parse(read_data_file(path, kMaxTextInputBytes, "a TOML targets file"), path.string());
   } catch (const toml::parse_error& e) {
     fail_data(path, static_cast<int>(e.source().begin.line),
               std::string("TOML syntax: ") + std::string(e.description()));

@@ -23,6 +23,13 @@ std::string data_location(const std::filesystem::path& file, int line) {
   throw DataError(data_location(file, line) + ": " + what);
 }
 
+std::string read_data_file(const std::filesystem::path& file, uint64_t max_bytes, const std::string& what) {
+  std::string why;
+  std::optional<std::string> text = read_input_file(file, max_bytes, what, why);
+  if (!text) fail_data(file, 0, why);
+  return std::move(*text);
+}
+
 namespace {
 
 int line_of(const toml::node& n) { return static_cast<int>(n.source().begin.line); }
@@ -147,13 +154,6 @@ std::string_view without_bom(std::string_view text) {
   return text.substr(0, 3) == "\xEF\xBB\xBF" ? text.substr(3) : text;
 }
 
-std::string read_whole(const std::filesystem::path& file, uint64_t max_bytes, const std::string& what) {
-  std::string why;
-  std::optional<std::string> text = read_input_file(file, max_bytes, what, why);
-  if (!text) fail_data(file, 0, why);
-  return std::move(*text);
-}
-
 std::vector<std::string> split_commas(const std::string& line) {
   std::vector<std::string> out;
   std::string cell;
@@ -166,7 +166,7 @@ std::vector<std::string> split_commas(const std::string& line) {
 }  // namespace
 
 MeasuredCurve read_measured_curve(const std::filesystem::path& csv) {
-  return parse_measured_curve(read_whole(csv, kMaxCurveInputBytes, "a CSV curve file"), csv);
+  return parse_measured_curve(read_data_file(csv, kMaxCurveInputBytes, "a CSV curve file"), csv);
 }
 
 MeasuredCurve parse_measured_curve(std::string_view text, const std::filesystem::path& csv) {
@@ -262,7 +262,7 @@ MeasuredDataset read_measured_dataset(const std::filesystem::path& folder_or_tom
   const bool is_dir = std::filesystem::is_directory(folder_or_toml, ec);
   const std::filesystem::path toml_file = is_dir ? folder_or_toml / "dataset.toml" : folder_or_toml;
   const std::string text =
-      read_whole(toml_file, kMaxTextInputBytes, "a data set: a folder with dataset.toml, or that file");
+      read_data_file(toml_file, kMaxTextInputBytes, "a data set: a folder with dataset.toml, or that file");
   return parse_measured_dataset(text, toml_file, read_measured_curve);
 }
 

@@ -8,6 +8,7 @@
 // and a message never repeats the content of a file that is not a curve the contract allows
 // (a curve path may name any file; its first line must not end up on the screen).
 #pragma once
+#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <optional>
@@ -27,6 +28,9 @@ struct DataError : std::runtime_error {
 std::string data_location(const std::filesystem::path& file, int line);
 // Throws DataError("FILE:LINE: what").
 [[noreturn]] void fail_data(const std::filesystem::path& file, int line, const std::string& what);
+// The whole of a data-set, curve or targets file of at most max_bytes (`what` names the kind in
+// messages), or DataError naming the file and why it cannot be read.
+std::string read_data_file(const std::filesystem::path& file, uint64_t max_bytes, const std::string& what);
 
 struct MeasuredSpecimen {
   std::string shape;  // "hex_prism" | "cylinder"

@@ -1,12 +1,16 @@
 // synthetic_model.hpp: a smooth stand-in for the simulator as a calibration model, with a known
 // answer (the calibration tests recover the parameters that produced its targets), and the
-// functions that set up its parameters and targets.
+// functions that set up its parameters and targets (numbers, or noisy measured curves).
 #pragma once
 #include <cmath>
 #include <cstdint>
+#include <string>
+#include <vector>
 
 #include "ecs/materials.hpp"
+#include "seeded_random.hpp"
 #include "tools/calibration/calibration.hpp"
+#include "tools/calibration/curve_target.hpp"
 
 namespace gf::test {
 
@@ -43,6 +47,28 @@ inline CalibrationTargets targets_of(const MacroProperties& m, bool with_poisson
   t.peak = m.peak;
   if (with_poisson) t.poisson = m.poisson;
   return t;
+}
+
+// Targets from measured curves as the data-set reader makes them (the features averaged, the
+// curves kept, the fit left automatic).
+inline CalibrationTargets curve_targets(const std::vector<LabCurve>& curves, double poisson) {
+  CalibrationTargets t;
+  for (size_t k = 0; k < curves.size(); ++k) {
+    t.curves.push_back(curve_target("t" + std::to_string(k), curves[k]));
+    const CurveFeatures f = curve_features(curves[k]);
+    t.young += f.modulus / static_cast<double>(curves.size());
+    t.peak += f.peak / static_cast<double>(curves.size());
+  }
+  t.poisson = poisson;
+  t.fit = CalibrationFit::Automatic;
+  return t;
+}
+
+// The curve with Gaussian noise of standard deviation sd (Pa) on every stress, draw `seed`.
+inline LabCurve noisy(LabCurve c, double sd, uint64_t seed) {
+  SeededRandom random(seed);
+  for (double& s : c.stress) s += sd * random.normal();
+  return c;
 }
 
 }  // namespace gf::test

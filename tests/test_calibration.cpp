@@ -163,6 +163,21 @@ TEST_CASE("simulator: E doubles when every modulus and strength doubles at the s
   CHECK(b.peak / a.peak == Approx(2.0).epsilon(0.02));  // the peak is after many breaks: 2 %
 }
 
+namespace {
+
+// The truth of the simulator cases, 530 MPa, kappa 1.6, 9 MPa. Default tolerances: 0.5 % on E
+// and peak, 0.005 on nu. d nu / d ln kappa is about 0.1 here (runs 1-2 of the search), so nu
+// pins kappa to ~5 %; E then pins the modulus and the peak the strength to ~1-2 % (the kappa
+// error enters each with a weight below 0.3). Seen (2026-12-13): 0.2 %, 0.1 %, 0.6 % after 6
+// runs.
+void check_recovered_simulator_truth(const CalibrationResult& r) {
+  CHECK(r.params.contact_modulus == Approx(530e6).epsilon(0.03));
+  CHECK(r.params.contact_stiffness_ratio == Approx(1.6).epsilon(0.06));
+  CHECK(r.params.tensile_strength == Approx(9.0e6).epsilon(0.03));
+}
+
+}  // namespace
+
 TEST_CASE("simulator: calibration recovers the micro-parameters that produced the targets",
           "[calibration][simulator]") {
   const MacroModel model = packed_simulator_model(tiny_paper_scene());
@@ -173,14 +188,28 @@ TEST_CASE("simulator: calibration recovers the micro-parameters that produced th
   const CalibrationResult r = calibrate(model, paper_table3(), t, s);
   INFO(r.explanation);
   REQUIRE(r.status == CalibrationStatus::Converged);
-  // Default tolerances: 0.5 % on E and peak, 0.005 on nu. d nu / d ln kappa is about 0.1
-  // here (runs 1-2 of the search), so nu pins kappa to ~5 %; E then pins the modulus and the
-  // peak the strength to ~1-2 % (the kappa error enters each with a weight below 0.3). Seen
-  // (2026-12-13): 0.2 %, 0.1 %, 0.6 % after 6 runs.
-  CHECK(r.params.contact_modulus == Approx(530e6).epsilon(0.03));
-  CHECK(r.params.contact_stiffness_ratio == Approx(1.6).epsilon(0.06));
-  CHECK(r.params.tensile_strength == Approx(9.0e6).epsilon(0.03));
+  check_recovered_simulator_truth(r);
   CHECK(r.iterations.size() <= 10);
+}
+
+TEST_CASE("simulator: on a curve with 2 % noise the whole-curve target recovers the micro-parameters",
+          "[calibration][simulator]") {
+  const MacroModel model = packed_simulator_model(tiny_paper_scene());
+  const MicroParameters truth = with(paper_table3(), 530e6, 1.6, 9.0e6);
+  const MacroProperties exact = model(truth, 1);
+  CalibrationSettings s;
+  s.max_evaluations = 14;
+  for (uint64_t draw = 1; draw <= 3; ++draw) {
+    INFO("noise draw " << draw);
+    CalibrationTargets t = curve_targets({noisy(exact.curve, 0.02 * exact.peak, draw)}, exact.poisson);
+    choose_fit(t, 0.01, 0.01);
+    INFO(t.fit_reason);
+    REQUIRE(t.fit == CalibrationFit::WholeCurve);
+    const CalibrationResult r = calibrate(model, paper_table3(), t, s);
+    INFO(r.explanation);
+    REQUIRE(r.status == CalibrationStatus::Converged);
+    check_recovered_simulator_truth(r);  // the noise-free case's tolerances: the noise costs nothing
+  }
 }
 
 // ---- targets files and the command line ----
@@ -282,5 +311,17 @@ TEST_CASE("grainfrac calibrate: bad and impossible targets exit with code 2", "[
   CHECK(text.find("Young's modulus must be positive") != std::string::npos);
   CHECK(run((dir / "typo.toml").string()) == 2);
   CHECK(run((dir / "missing.toml").string()) == 2);
+  // the whole-curve target without curves: numbers, or a data set of summaries
+  std::filesystem::remove_all(dir / "out");
+  CHECK(run("--fit whole_curve " GRAINFRAC_SOURCE_DIR "/calibration/paper_tab2.toml") == 2);
+  std::ifstream numbers_log(dir / "log.txt");
+  CHECK(std::string((std::istreambuf_iterator<char>(numbers_log)), std::istreambuf_iterator<char>())
+            .find("--fit whole_curve: the targets have no curves") != std::string::npos);
+  CHECK(run("--fit whole_curve " GRAINFRAC_SOURCE_DIR "/calibration/paper-tab2-dataset") == 2);
+  std::ifstream summary_log(dir / "log.txt");
+  CHECK(std::string((std::istreambuf_iterator<char>(summary_log)), std::istreambuf_iterator<char>())
+            .find("test 'lab' has no curve") != std::string::npos);
+  CHECK(run("--fit bogus " GRAINFRAC_SOURCE_DIR "/calibration/paper_tab2.toml") == 2);
+  CHECK(!std::filesystem::exists(dir / "out"));  // refused before anything is written
   std::filesystem::remove_all(dir);
 }

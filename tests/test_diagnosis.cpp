@@ -24,12 +24,12 @@
 #include "tools/calibration/measured_data.hpp"
 #include "tools/diagnosis/candidate_fit.hpp"
 #include "tools/diagnosis/discrepancies.hpp"
-#include "tools/diagnosis/least_squares.hpp"
 #include "tools/diagnosis/run_cache.hpp"
 #include "tools/diagnosis/scene_keys.hpp"
-#include "tools/diagnosis/similarity.hpp"
 #include "tools/diagnosis/simulations.hpp"
 #include "tools/diagnosis/specimen_scenes.hpp"
+#include "tools/lab/curve_similarity.hpp"
+#include "tools/lab/least_squares.hpp"
 
 namespace {
 
@@ -106,7 +106,7 @@ TEST_CASE("similarity map and seed mean and interpolation between simulated poin
   const CurveFeatures w = curve_features(between(a, b, 0.25));
   CHECK(w.strain_at_peak == Approx(0.025).epsilon(1e-6));
   CHECK(curve_features(between(a, b, 0.0)).strain_at_peak == Approx(0.02).epsilon(1e-9));
-  CHECK(seed_spread({a, a}) == Approx(0.0).margin(1e-6));  // Pa, rounding of the resampling
+  CHECK(seed_stress_spread({a, a}) == Approx(0.0).margin(1e-6));  // Pa, rounding of the resampling
   size_t rows = 0;
   CHECK(curve_rmse(a, a, &rows) == 0.0);
   CHECK(rows == a.strain.size());

@@ -1,6 +1,8 @@
 // calibration.cpp: scaling step + Levenberg-Marquardt with Broyden updates (see the header).
 #include "tools/calibration/calibration.hpp"
+#include "tools/calibration/curve_target.hpp"
 #include "tools/jobs/jobs.hpp"
+#include "tools/lab/curve_similarity.hpp"
 
 #include <Eigen/Dense>
 #include <algorithm>
@@ -79,15 +81,14 @@ class Search {
     const auto t0 = std::chrono::steady_clock::now();
     it.simulated = model_(it.params, s_.seed);
     it.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const MacroProperties& m = it.simulated;
-    pt.valid = std::isfinite(m.young) && std::isfinite(m.poisson) && std::isfinite(m.peak) && m.young > 0.0 &&
-               m.peak > 0.0;
+    const TargetMisfit misfit = target_misfit(it.simulated, t_);
+    pt.valid = misfit.valid;
     if (pt.valid) {
-      pt.r = Vec(std::log(m.young / t_.young), active_[kRatio] ? m.poisson - *t_.poisson : 0.0,
-                 std::log(m.peak / t_.peak));
-      it.young_error = m.young / t_.young - 1.0;
-      it.poisson_error = pt.r[kRatio];
-      it.peak_error = m.peak / t_.peak - 1.0;
+      pt.r = Vec(misfit.young, misfit.poisson, misfit.peak);
+      it.young_error = std::expm1(misfit.young);
+      it.poisson_error = misfit.poisson;
+      it.peak_error = std::expm1(misfit.peak);
+      it.curve_rmse = misfit.curve.rmse;
       for (int i = 0; i < 3; ++i)
         if (active_[i]) it.worst = std::max(it.worst, std::abs(pt.r[i]) / tol_[i]);
       pt.norm = pt.r.cwiseQuotient(tol_).norm();
@@ -267,6 +268,25 @@ class Search {
   int evaluation_ = 1;
 };
 
+// A result as bytes for the job results of seed_spread, and back: E, nu, peak, the curve's row
+// count, its strains and stresses.
+std::string encoded(const MacroProperties& m) {
+  std::vector<double> v = {m.young, m.poisson, m.peak, static_cast<double>(m.curve.strain.size())};
+  v.insert(v.end(), m.curve.strain.begin(), m.curve.strain.end());
+  v.insert(v.end(), m.curve.stress.begin(), m.curve.stress.end());
+  return std::string(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(double));
+}
+
+MacroProperties decoded(const std::string& bytes) {
+  std::vector<double> v(bytes.size() / sizeof(double));
+  std::memcpy(v.data(), bytes.data(), v.size() * sizeof(double));
+  MacroProperties m{v[0], v[1], v[2], {}};
+  const auto rows = static_cast<std::ptrdiff_t>(v[3]);
+  m.curve.strain.assign(v.begin() + 4, v.begin() + 4 + rows);
+  m.curve.stress.assign(v.begin() + 4 + rows, v.begin() + 4 + 2 * rows);
+  return m;
+}
+
 // Targets that no material has, or "" if physically admissible.
 std::string impossible_target(const CalibrationTargets& t) {
   if (!(t.young > 0.0) || !std::isfinite(t.young))
@@ -332,9 +352,9 @@ CalibrationResult calibrate(const MacroModel& model, const MicroParameters& star
 
 MicroParameters secant_correction(const MicroParameters& p, const MacroProperties& at,
                                   const CalibrationTargets& t, const std::vector<double>& jacobian) {
-  if (jacobian.size() != 9 || !(at.young > 0.0) || !(at.peak > 0.0)) return p;
-  const Vec r(std::log(at.young / t.young), t.poisson ? at.poisson - *t.poisson : 0.0,
-              std::log(at.peak / t.peak));
+  const TargetMisfit misfit = target_misfit(at, t);
+  if (jacobian.size() != 9 || !misfit.valid) return p;
+  const Vec r(misfit.young, misfit.poisson, misfit.peak);
   Mat J;
   for (int a = 0; a < 3; ++a)
     for (int b = 0; b < 3; ++b) J(a, b) = jacobian[3 * a + b];
@@ -352,14 +372,9 @@ MicroParameters secant_correction(const MicroParameters& p, const MacroPropertie
 SeedSpread seed_spread(const MacroModel& model, const MicroParameters& p,
                        const std::vector<uint64_t>& seeds) {
   const std::vector<std::string> results = gather_job_results(
-      seeds.size(),
-      [&](size_t k) {
-        const MacroProperties m = model(p, seeds[k]);
-        return std::string(reinterpret_cast<const char*>(&m), sizeof m);
-      },
-      0);
-  std::vector<MacroProperties> runs(seeds.size());
-  for (size_t k = 0; k < seeds.size(); ++k) std::memcpy(&runs[k], results[k].data(), sizeof(MacroProperties));
+      seeds.size(), [&](size_t k) { return encoded(model(p, seeds[k])); }, 0);
+  std::vector<MacroProperties> runs;
+  for (const std::string& r : results) runs.push_back(decoded(r));
   return spread_of(seeds, std::move(runs));
 }
 
@@ -374,13 +389,17 @@ SeedSpread spread_of(std::vector<uint64_t> seeds, std::vector<MacroProperties> r
     s.mean.poisson += r.poisson / n;
     s.mean.peak += r.peak / n;
   }
+  std::vector<LabCurve> curves;
+  for (const auto& r : s.runs)
+    if (!r.curve.strain.empty()) curves.push_back(r.curve);
+  if (curves.size() == s.runs.size()) s.mean.curve = seed_mean(curves);
   if (n < 2) return s;
   for (const auto& r : s.runs) {
     s.sd.young += (r.young - s.mean.young) * (r.young - s.mean.young) / (n - 1);
     s.sd.poisson += (r.poisson - s.mean.poisson) * (r.poisson - s.mean.poisson) / (n - 1);
     s.sd.peak += (r.peak - s.mean.peak) * (r.peak - s.mean.peak) / (n - 1);
   }
-  s.sd = {std::sqrt(s.sd.young), std::sqrt(s.sd.poisson), std::sqrt(s.sd.peak)};
+  s.sd = {std::sqrt(s.sd.young), std::sqrt(s.sd.poisson), std::sqrt(s.sd.peak), {}};
   return s;
 }
 

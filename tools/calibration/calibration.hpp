@@ -11,7 +11,10 @@
 // are in series with the specimen and the axial strain is measured between the platens, so E
 // is proportional to the moduli only if they scale too. Friction and the bond radius
 // multiplier stay as given.
-// Residuals: r = (ln(E/E_t), nu - nu_t, ln(P/P_t)), each divided by its tolerance.
+// Residuals: r = (ln(E/E_t), nu - nu_t, ln(P/P_t)), each divided by its tolerance; with the
+// whole measured curve as the target (CalibrationFit::WholeCurve, curve_target.hpp)
+// r = (-ln a, nu - nu_t, -ln s), a and s the factors on moduli and strengths that make the
+// simulated curve match the measured ones best.
 //
 // Search (paper section 1.3 scalings, then a secant least-squares method):
 //  1. evaluate the start point;
@@ -36,6 +39,7 @@
 #include <vector>
 
 #include "ecs/materials.hpp"
+#include "tools/lab/curve_features.hpp"
 
 namespace gf {
 
@@ -54,9 +58,24 @@ struct MacroProperties {
   double young = 0.0;  // Pa
   double poisson = 0.0;
   double peak = 0.0;  // Pa
+  LabCurve curve;     // strain and stress (Pa) of the run; empty when the model gives none
 };
 
 using MacroModel = std::function<MacroProperties(const MicroParameters&, uint64_t seed)>;
+
+// What the search matches: E and peak (with nu), or the whole measured curve (with nu) by the
+// similarity factors of curve_target.hpp; Automatic is decided by choose_fit before a search.
+enum class CalibrationFit { Automatic, Features, WholeCurve };
+const char* to_string(CalibrationFit f);
+
+struct MeasuredCurveTarget {
+  std::string id;
+  LabCurve curve;                    // stress in Pa
+  bool has_summary = false;          // the test also gives its E and peak
+  double noise = 0.0;                // Pa per row (curve_features.hpp)
+  double peak_uncertainty = 0.0;     // relative: the bias of the largest noisy row (curve_target.hpp)
+  double modulus_uncertainty = 0.0;  // relative: standard error of the 20-50 % slope / E
+};
 
 struct CalibrationTargets {
   double young = 0.0;                 // Pa
@@ -64,6 +83,10 @@ struct CalibrationTargets {
   double peak = 0.0;                  // Pa
   std::string source;                 // where the targets came from
   std::vector<std::string> warnings;  // values whose size suggests a unit mistake (file: key: why)
+  CalibrationFit fit = CalibrationFit::Features;
+  std::string fit_reason;                   // why this fit (choose_fit)
+  std::vector<MeasuredCurveTarget> curves;  // every fitted test's curve, or empty
+  std::string no_whole_curve;               // why `curves` is empty ("test 'a' has no curve")
 };
 
 struct CalibrationIteration {
@@ -72,9 +95,10 @@ struct CalibrationIteration {
   uint64_t seed = 0;
   MicroParameters params;
   MacroProperties simulated;
-  double young_error = 0.0;    // E/E_t - 1
+  double young_error = 0.0;    // E/E_t - 1 (whole curve: 1/a - 1, and 1/s - 1 for the peak)
   double poisson_error = 0.0;  // nu - nu_t (0 when nu is no target)
   double peak_error = 0.0;     // P/P_t - 1
+  double curve_rmse = 0.0;     // Pa, whole-curve fit only: stress RMSE of the best match
   double worst = 0.0;          // max |residual| / tolerance (<= 1: converged)
   double wall_s = 0.0;         // wall time of this run
 };

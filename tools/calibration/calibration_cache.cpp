@@ -1,4 +1,4 @@
-// calibration_cache.cpp: the key of a calibration run and its E, nu and peak in a cache entry.
+// calibration_cache.cpp: the key of a calibration run and its E, nu, peak and curve in a cache entry.
 #include "tools/calibration/calibration_cache.hpp"
 
 #include <chrono>
@@ -11,7 +11,7 @@ namespace gf {
 namespace {
 
 // Raise when the way a run is made or recorded changes, so that older cache entries are misses.
-constexpr int kRunProcedure = 1;
+constexpr int kRunProcedure = 2;  // 2: the run's curve is kept (the whole-curve target)
 
 }  // namespace
 
@@ -33,8 +33,15 @@ MacroModel cached_model(MacroModel model, const SceneDescription& model_scene,
     const std::string key = calibration_run_key(model_scene, p, seed);
     MacroProperties m;
     const bool found = cache->load(key, [&](const nlohmann::json& j) {
-      m = {ResultCache::number_of(j.at("young_modulus_Pa")), ResultCache::number_of(j.at("poisson_ratio")),
-           ResultCache::number_of(j.at("peak_stress_Pa"))};
+      m = {ResultCache::number_of(j.at("young_modulus_Pa")),
+           ResultCache::number_of(j.at("poisson_ratio")),
+           ResultCache::number_of(j.at("peak_stress_Pa")),
+           {j.at("axial_strain").get<std::vector<double>>(),
+            j.at("axial_stress_Pa").get<std::vector<double>>(),
+            {},
+            {}}};
+      if (m.curve.strain.size() != m.curve.stress.size())
+        throw nlohmann::json::other_error::create(501, "curve columns of different lengths", &j);
     });
     if (found) {
       ++counts->from_cache;
@@ -46,6 +53,8 @@ MacroModel cached_model(MacroModel model, const SceneDescription& model_scene,
     cache->store(key, {{"young_modulus_Pa", ResultCache::number(m.young)},
                        {"poisson_ratio", ResultCache::number(m.poisson)},
                        {"peak_stress_Pa", ResultCache::number(m.peak)},
+                       {"axial_strain", m.curve.strain},
+                       {"axial_stress_Pa", m.curve.stress},
                        {"wall_s", wall_s}});
     ++counts->simulated;
     return m;

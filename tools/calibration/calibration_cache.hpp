@@ -6,7 +6,8 @@
 // procedure (calibration_cache.cpp), the resolved specimen scene with the run's packing seed
 // (its packing contacts pinned, its materials those it is packed with, its loading) and the
 // micro-parameters (micro_parameters_json: shortest round-trip decimals, exact). Its result is
-// what the calibrator reads of a run: E, nu and the peak, bit for bit, so a resumed calibration
+// what the calibrator reads of a run: E, nu, the peak and the curve (strain and stress, for the
+// whole-curve target), bit for bit, so a resumed calibration
 // takes the same steps to the same parameters. An entry of another version, scene, seed or
 // parameters is another key: not used.
 // Threads and MPI ranks: lookups and stores are independent file operations (an entry is written

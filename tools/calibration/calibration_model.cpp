@@ -10,6 +10,7 @@
 #include "kernels/systems.hpp"
 #include "scenes/specimen_builder.hpp"
 #include "tools/lab/compression_protocol.hpp"
+#include "tools/lab/curve_features.hpp"
 #include "tools/lab/elastic_fit.hpp"
 
 namespace gf {
@@ -97,7 +98,10 @@ MacroModel packed_simulator_model(const SceneDescription& scene) {
     assign_micro_parameters(w, packed_with, p);
     const CompressionResult r = run_scene_compression(w, scene, base->specimen);  // as run_case runs it
     const ElasticFit fit = fit_elastic(r.history);
-    return MacroProperties{fit.young, fit.poisson, r.peak_stress};
+    LabCurve curve = lab_curve_of(r.history);  // the whole-curve target needs strain and stress only
+    curve.lateral.clear();
+    curve.cracks.clear();
+    return MacroProperties{fit.young, fit.poisson, r.peak_stress, std::move(curve)};
   };
 }
 

@@ -1,5 +1,6 @@
 // calibration_model.hpp: the simulator as a calibration model (MacroModel: micro-parameters and
-// packing seed -> E, nu, peak), and the smaller specimen of the first calibration stage.
+// packing seed -> E, nu, peak and the stress-strain curve), and the smaller specimen of the first
+// calibration stage.
 //
 // The model:
 //  * packed_simulator_model: packs once per seed (build_specimen with the scene as given) and,

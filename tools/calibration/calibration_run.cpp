@@ -5,11 +5,13 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <memory>
 
 #include "scenes/genesis.hpp"
 #include "tools/calibration/calibration_cache.hpp"
 #include "tools/calibration/calibration_model.hpp"
+#include "tools/calibration/curve_target.hpp"
 
 namespace gf {
 
@@ -30,9 +32,19 @@ nlohmann::json macro_json(const MacroProperties& m) {
   return {{"young_modulus_Pa", m.young}, {"poisson_ratio", m.poisson}, {"peak_stress_Pa", m.peak}};
 }
 
+// The errors the search minimised (with the whole curve: E and peak over those of the best match)
+// and, with the whole curve, its RMSE and the errors against the E and peak read off the curves.
 nlohmann::json errors_json(const MacroProperties& m, const CalibrationTargets& t) {
-  nlohmann::json j = {{"young_relative", m.young / t.young - 1.0}, {"peak_relative", m.peak / t.peak - 1.0}};
-  j["poisson_absolute"] = t.poisson ? nlohmann::json(m.poisson - *t.poisson) : nlohmann::json(nullptr);
+  const TargetMisfit r = target_misfit(m, t);
+  if (!r.valid)
+    return {{"young_relative", nullptr}, {"peak_relative", nullptr}, {"poisson_absolute", nullptr}};
+  nlohmann::json j = {{"young_relative", std::expm1(r.young)}, {"peak_relative", std::expm1(r.peak)}};
+  j["poisson_absolute"] = t.poisson ? nlohmann::json(r.poisson) : nlohmann::json(nullptr);
+  if (t.fit == CalibrationFit::WholeCurve) {
+    j["curve_rmse_Pa"] = r.curve.rmse;
+    j["young_relative_to_curve_features"] = m.young / t.young - 1.0;
+    j["peak_relative_to_curve_features"] = m.peak / t.peak - 1.0;
+  }
   return j;
 }
 
@@ -46,15 +58,18 @@ nlohmann::json iteration_json(const CalibrationIteration& it) {
           {"young_error", it.young_error},
           {"poisson_error", it.poisson_error},
           {"peak_error", it.peak_error},
+          {"curve_rmse_Pa", it.curve_rmse},
           {"worst_over_tolerance", it.worst},
           {"wall_s", it.wall_s}};
 }
 
 double worst_over_tolerance(const MacroProperties& m, const CalibrationTargets& t,
                             const StagedCalibrationOptions& o) {
-  double worst = std::max(std::abs(m.young / t.young - 1.0) / o.young_tolerance,
-                          std::abs(m.peak / t.peak - 1.0) / o.peak_tolerance);
-  if (t.poisson) worst = std::max(worst, std::abs(m.poisson - *t.poisson) / o.poisson_tolerance);
+  const TargetMisfit r = target_misfit(m, t);
+  if (!r.valid) return std::numeric_limits<double>::infinity();
+  double worst = std::max(std::abs(std::expm1(r.young)) / o.young_tolerance,
+                          std::abs(std::expm1(r.peak)) / o.peak_tolerance);
+  if (t.poisson) worst = std::max(worst, std::abs(r.poisson) / o.poisson_tolerance);
   return worst;
 }
 
@@ -70,9 +85,11 @@ nlohmann::json spread_json(const SeedSpread& s, const CalibrationTargets& t) {
 
 }  // namespace
 
-StagedCalibration run_staged_calibration(const SceneDescription& given, const CalibrationTargets& targets,
+StagedCalibration run_staged_calibration(const SceneDescription& given, const CalibrationTargets& chosen,
                                          const StagedCalibrationOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
+  CalibrationTargets targets = chosen;
+  if (targets.fit == CalibrationFit::Automatic) choose_fit(targets, o.young_tolerance, o.peak_tolerance);
   // The packing contacts are pinned to the given scene's, so that every run, the spread and the
   // calibrated scene pack alike whatever micro-parameters they carry.
   SceneDescription scene = given;
@@ -158,10 +175,18 @@ nlohmann::json calibration_json(const StagedCalibration& c) {
       {"young_modulus_Pa", c.targets.young},
       {"peak_stress_Pa", c.targets.peak},
       {"poisson_ratio", c.targets.poisson ? nlohmann::json(*c.targets.poisson) : nlohmann::json(nullptr)},
-      {"source", c.targets.source}};
+      {"source", c.targets.source},
+      {"fit", to_string(c.targets.fit)},
+      {"fit_reason", c.targets.fit_reason}};
   j["status"] = to_string(c.status);
   j["explanation"] = c.explanation;
   j["method"] =
+      std::string(
+          c.targets.fit == CalibrationFit::WholeCurve
+              ? "the whole measured curves as the target (the moduli and strengths factors that match "
+                "the simulated curve to them best, by similarity; a strain offset per curve for its "
+                "toe); "
+              : "E, nu and peak as the targets; ") +
       "scaling step (E ~ moduli, peak ~ bond strengths) + stiffness-ratio probe, then "
       "Levenberg-Marquardt with Broyden Jacobian updates; small specimen first, then full";
   nlohmann::json stages = nlohmann::json::array(), runs = nlohmann::json::array();

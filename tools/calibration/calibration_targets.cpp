@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "scenes/input_file.hpp"
+#include "tools/calibration/curve_target.hpp"
 #include "tools/calibration/measured_data.hpp"
 
 namespace gf {
@@ -50,7 +51,8 @@ MacroProperties test_targets(const MeasuredDataset& d, const MeasuredTest& t, bo
     has_poisson = t.summary->poisson.has_value();
     return {target_value(d.toml_file, t.line, "modulus_mpa", t.summary->modulus_mpa),
             t.summary->poisson.value_or(0.0),
-            target_value(d.toml_file, t.line, "peak_mpa", t.summary->peak_mpa)};
+            target_value(d.toml_file, t.line, "peak_mpa", t.summary->peak_mpa),
+            {}};
   }
   const CurveFeatures f = curve_features(lab_curve_of(*t.curve));
   if (!f.valid)
@@ -60,7 +62,7 @@ MacroProperties test_targets(const MeasuredDataset& d, const MeasuredTest& t, bo
                   "before it: no modulus (dataset " +
                   d.toml_file.string() + ")");
   has_poisson = f.poisson.has_value();
-  return {f.modulus, f.poisson.value_or(0.0), f.peak};
+  return {f.modulus, f.poisson.value_or(0.0), f.peak, {}};
 }
 
 CalibrationTargets from_dataset(const std::filesystem::path& path) {
@@ -90,7 +92,15 @@ CalibrationTargets from_dataset(const std::filesystem::path& path) {
       poisson += m.poisson;
     }
     ids += (ids.empty() ? "" : ", ") + t.id + (t.summary ? "" : " (curve)");
+    if (!t.curve) {
+      out.no_whole_curve = "test '" + t.id + "' has no curve (a summary only)";
+      continue;
+    }
+    out.curves.push_back(curve_target(t.id, lab_curve_of(*t.curve)));
+    out.curves.back().has_summary = t.summary.has_value();
   }
+  if (!out.no_whole_curve.empty()) out.curves.clear();
+  out.fit = CalibrationFit::Automatic;
   if (speed_hi > speed_lo || temperature_hi > temperature_lo) {
     std::ostringstream w;
     w << d.toml_file.string() << ": the " << n << " tests fitted differ in";

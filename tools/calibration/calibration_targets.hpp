@@ -6,7 +6,9 @@
 //    measured_data.hpp): each test's [test.summary], or for a test with a curve alone the
 //    values read off its curve (curve_features.hpp: E by the runs' own 20-50 % least squares,
 //    nu from lateral_strain, the peak); the tests with role = "calibrate", or all tests if
-//    none has that role; several tests are averaged (nu only if every test gives it).
+//    none has that role; several tests are averaged (nu only if every test gives it). The fitted
+//    tests' curves are kept too (with their noise, curve_target.hpp), and the fit is left
+//    Automatic: the whole curves are the target where the noise makes them the better one.
 // Malformed files throw DataError (exit code 2), and so do values that are not finite in SI
 // units. Other values are passed through so that the calibrator explains why a target is
 // impossible (calibration.hpp); a value far beyond any propellant (modulus_mpa > 1e5, i.e.

@@ -1,5 +1,7 @@
-// cmd_calibrate.cpp: `grainfrac calibrate TARGETS [--scene SCENE]`: search the micro-parameters
-// that reproduce measured E, nu and peak strength (tools/calibration/calibration_run.hpp), print every
+// cmd_calibrate.cpp: `grainfrac calibrate TARGETS [--scene SCENE] [--fit auto|features|whole_curve]`:
+// search the micro-parameters that reproduce measured E, nu and peak strength, or the whole
+// measured curves (tools/calibration/curve_target.hpp says which is chosen when, and why)
+// (tools/calibration/calibration_run.hpp), print every
 // run, and write calibration.json and calibrated.toml (a scene `grainfrac run` takes directly).
 // Exit codes: 0 converged, 1 not converged within the run limits, 2 bad input or a target the
 // model cannot reach (the explanation names the reachable range). Every model run is kept in
@@ -8,6 +10,7 @@
 // many came from the cache. Under mpirun every rank runs the same search and the seed spread
 // goes over the ranks; every rank reads and fills the cache, rank 0 alone prints and writes the
 // results.
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -16,6 +19,7 @@
 #include "scenes/scene_file.hpp"
 #include "tools/calibration/calibration_run.hpp"
 #include "tools/calibration/calibration_targets.hpp"
+#include "tools/calibration/curve_target.hpp"
 #include "tools/calibration/measured_data.hpp"
 #include "tools/commands/commands.hpp"
 #include "tools/io/output_files.hpp"
@@ -26,7 +30,7 @@ namespace gf::cli {
 namespace {
 
 struct CalibrateOptions {
-  std::string targets, scene, out = "runs/calibration";
+  std::string targets, scene, out = "runs/calibration", fit = "auto";
   StagedCalibrationOptions staged;
 };
 
@@ -38,6 +42,8 @@ void print_iteration(const CalibrationIteration& it) {
       it.params.contact_stiffness_ratio, it.params.tensile_strength * 1e-6, it.simulated.young * 1e-6,
       100.0 * it.young_error, it.simulated.poisson, it.poisson_error, it.simulated.peak * 1e-6,
       100.0 * it.peak_error, it.wall_s);
+  if (it.curve_rmse > 0.0)
+    std::printf("     whole-curve match: stress RMSE %.3f MPa\n", it.curve_rmse * 1e-6);
   std::fflush(stdout);
 }
 
@@ -46,12 +52,18 @@ int calibrate_command(CalibrateOptions o) {
   SceneDescription scene;
   try {
     targets = read_calibration_targets(o.targets);
+    if (o.fit != "auto")
+      targets.fit = o.fit == "features" ? CalibrationFit::Features : CalibrationFit::WholeCurve;
+    choose_fit(targets, o.staged.young_tolerance, o.staged.peak_tolerance);
     scene = o.scene.empty() ? paper_intact_scene() : load_scene_file(o.scene);
   } catch (const DataError& e) {
     std::cerr << "grainfrac calibrate: " << e.what() << '\n';
     return kExitBadInput;
   } catch (const SceneError& e) {
     std::cerr << "grainfrac calibrate: " << e.what() << '\n';
+    return kExitBadInput;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "grainfrac calibrate: " << o.targets << ": " << e.what() << '\n';
     return kExitBadInput;
   }
   try {
@@ -79,6 +91,10 @@ int calibrate_command(CalibrateOptions o) {
     std::printf("grainfrac calibrate: targets E = %.2f MPa, nu = %s, peak = %.3f MPa (%s); scene %s\n",
                 targets.young * 1e-6, targets.poisson ? std::to_string(*targets.poisson).c_str() : "(none)",
                 targets.peak * 1e-6, targets.source.c_str(), scene.name.c_str());
+    std::printf("grainfrac calibrate: fit %s: %s\n",
+                targets.fit == CalibrationFit::WholeCurve ? "the whole curves (E and peak as they match them)"
+                                                          : "E, nu and peak",
+                targets.fit_reason.c_str());
     o.staged.on_iteration = print_iteration;
   }
   o.staged.cache_folder = std::filesystem::path(o.out) / "cache";
@@ -109,9 +125,16 @@ int calibrate_command(CalibrateOptions o) {
         p.contact_modulus * 1e-6, p.bond_modulus * 1e-6, p.contact_stiffness_ratio, p.tensile_strength * 1e-6,
         p.cohesion * 1e-6);
     std::printf(
-        "full specimen, search packing: E = %.2f MPa (%+.2f %%), nu = %.4f, peak = %.3f MPa (%+.2f %%)\n",
+        "full specimen, search packing: E = %.2f MPa (%+.2f %%), nu = %.4f, peak = %.3f MPa (%+.2f %%)%s\n",
         c.simulated.young * 1e-6, 100.0 * (c.simulated.young / targets.young - 1.0), c.simulated.poisson,
-        c.simulated.peak * 1e-6, 100.0 * (c.simulated.peak / targets.peak - 1.0));
+        c.simulated.peak * 1e-6, 100.0 * (c.simulated.peak / targets.peak - 1.0),
+        targets.fit == CalibrationFit::WholeCurve ? " against the E and peak read off the curves" : "");
+    if (targets.fit == CalibrationFit::WholeCurve) {
+      const TargetMisfit m = target_misfit(c.simulated, targets);
+      std::printf(
+          "whole-curve match: stress RMSE %.3f MPa; E %+.2f %% and peak %+.2f %% from the best match\n",
+          m.curve.rmse * 1e-6, 100.0 * std::expm1(m.young), 100.0 * std::expm1(m.peak));
+    }
     const auto print_spread = [&](const char* what, const SeedSpread& sp) {
       std::printf(
           "%s (%zu seeds, pinned packings): E = %.2f +- %.2f MPa (%+.2f %%), nu = %.4f +- %.4f, "
@@ -141,6 +164,11 @@ Runner add_calibrate_command(CLI::App& app) {
                   "data set (folder or dataset.toml; its summaries, or the E, nu and peak of its curves)")
       ->required();
   cmd->add_option("--scene", o->scene, "scene to calibrate (default: the paper's intact grain)");
+  cmd->add_option("--fit", o->fit,
+                  "target: E, nu and peak (features), the whole measured curves (whole_curve), or auto: "
+                  "the whole curves where their noise leaves E or the peak less certain than its tolerance")
+      ->check(CLI::IsMember({"auto", "features", "whole_curve"}))
+      ->capture_default_str();
   cmd->add_option("-o,--out", o->out, "output folder")->capture_default_str();
   cmd->add_option("--small-scale", o->staged.small_scale,
                   "geometry factor of the first-stage specimen (0: no small stage)")

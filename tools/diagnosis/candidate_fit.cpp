@@ -5,9 +5,9 @@
 #include <cmath>
 #include <limits>
 
-#include "tools/diagnosis/least_squares.hpp"
-#include "tools/diagnosis/similarity.hpp"
 #include "tools/diagnosis/statistics.hpp"
+#include "tools/lab/curve_similarity.hpp"
+#include "tools/lab/least_squares.hpp"
 
 namespace gf::diagnosis {
 namespace {

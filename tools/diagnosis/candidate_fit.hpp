@@ -2,7 +2,7 @@
 // prediction of a test, its fit and its held-out score.
 //
 // Parameters theta = (ln a, ln s, the cause's parameters): a and s are the baseline's modulus
-// and strength factors (similarity.hpp), fitted with every cause. A test t of geometry g is
+// and strength factors (tools/lab/curve_similarity.hpp), fitted with every cause. A test t of geometry g is
 // predicted as s_t sigma_g(a_t eps / s_t; p) with sigma_g the library curve of g (seed mean,
 // or one seed) at the shape parameter p, and (a_t, s_t) = (a, s) x the cause's factors at the
 // test's conditions.
@@ -12,7 +12,7 @@
 // for a summary-only test, the RMS of the peak error and of the modulus error x half the
 // strain at peak (or half peak / E without it). The fit minimises the sum over its tests of
 // the squared errors (each test weighs the same, however many rows it has) by
-// least_squares.hpp, from the median ratios of measured to predicted E and peak, and from each
+// tools/lab/least_squares.hpp, from the median ratios of measured to predicted E and peak, and from each
 // simulated point of a shape cause's parameters in turn (the best is kept).
 // Held-out score: every test of the split's held-out sets predicted by the fold that did not
 // see it; heldout RMSE = sqrt(mean of the squared test errors); score = heldout RMSE, the one

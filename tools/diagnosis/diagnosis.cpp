@@ -13,13 +13,13 @@
 #include "scenes/specimen_memory.hpp"
 #include "tools/calibration/measured_data.hpp"
 #include "tools/diagnosis/feature_comparison.hpp"
-#include "tools/diagnosis/similarity.hpp"
 #include "tools/diagnosis/simulations.hpp"
 #include "tools/diagnosis/specimen_scenes.hpp"
 #include "tools/diagnosis/statistics.hpp"
 #include "tools/diagnosis/stiffness_ratio.hpp"
 #include "tools/diagnosis/test_inputs.hpp"
 #include "tools/jobs/jobs.hpp"
+#include "tools/lab/curve_similarity.hpp"
 
 namespace gf::diagnosis {
 namespace {
@@ -238,7 +238,7 @@ DiagnosisResult diagnose(const DiagnosisOptions& o) {
     std::vector<LabCurve> seeds;
     for (const auto& c : library.seeds(g))
       seeds.push_back(similar_curve(c, std::exp(theta_b[0]), std::exp(theta_b[1])));
-    spreads.push_back(seed_spread(seeds));
+    spreads.push_back(seed_stress_spread(seeds));
   }
   R.noise = rms(noises);
   R.seed_spread = rms(spreads);

@@ -5,7 +5,7 @@
 #include <iterator>
 #include <stdexcept>
 
-#include "tools/diagnosis/similarity.hpp"
+#include "tools/lab/curve_similarity.hpp"
 
 namespace gf::diagnosis {
 

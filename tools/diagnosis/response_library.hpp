@@ -1,10 +1,10 @@
 // response_library.hpp: the simulated curves a diagnosis predicts from: for every specimen
 // geometry, the curves of its packing seeds at the baseline and at each simulated point of a
 // shape cause's parameters (cause.hpp: one or two parameters, simulated on the product of their
-// grid axes). A curve at any point between the simulated ones is interpolated (similarity.hpp:
-// linear in stress at equal normalised strain), along the first parameter within each value of
-// the second, then between the two values of the second that bracket the point (bilinear), as
-// the seed mean or for one seed; outside the grid it is clamped to the grid's edge. The
+// grid axes). A curve at any point between the simulated ones is interpolated
+// (tools/lab/curve_similarity.hpp: linear in stress at equal normalised strain), along the first parameter
+// within each value of the second, then between the two values of the second that bracket the point
+// (bilinear), as the seed mean or for one seed; outside the grid it is clamped to the grid's edge. The
 // baseline is stored as cause "none" at {0}; a shape cause's grid starts with the baseline's
 // first value, which shares those curves for every value of the second parameter.
 #pragma once

@@ -1,4 +1,5 @@
-// similarity.hpp: the similarity surrogate and the curve algebra of the response library.
+// curve_similarity.hpp: the similarity surrogate and the curve algebra of lab curves (the
+// diagnosis' response library, the whole-curve target of calibration).
 //
 // Similarity of the quasi-static bonded-particle response: every force of the linear contact
 // and parallel-bond laws is homogeneous of degree 1 in displacement, and every failure and slip
@@ -21,7 +22,7 @@
 
 #include "tools/lab/curve_features.hpp"
 
-namespace gf::diagnosis {
+namespace gf {
 
 // y at `at` by linear interpolation in ascending x (equal x allowed); NaN outside [x0, xn].
 double value_at(const std::vector<double>& x, const std::vector<double>& y, double at);
@@ -34,7 +35,7 @@ LabCurve seed_mean(const std::vector<LabCurve>& seeds);
 
 // RMS difference of the seeds' stress from their mean at equal strain (sample-corrected:
 // x sqrt(K / (K - 1))), Pa; 0 for one seed.
-double seed_spread(const std::vector<LabCurve>& seeds);
+double seed_stress_spread(const std::vector<LabCurve>& seeds);
 
 // The curve a fraction w of the way from a to b (0: a, 1: b) at equal normalised strain.
 LabCurve between(const LabCurve& a, const LabCurve& b, double w);
@@ -43,4 +44,4 @@ LabCurve between(const LabCurve& a, const LabCurve& b, double w);
 // the shorter of the two curves; `rows` receives the number of rows compared (0: none).
 double curve_rmse(const LabCurve& model, const LabCurve& measured, size_t* rows = nullptr);
 
-}  // namespace gf::diagnosis
+}  // namespace gf

@@ -1,12 +1,12 @@
 // least_squares.cpp: the damped Gauss-Newton iteration of least_squares.hpp.
-#include "tools/diagnosis/least_squares.hpp"
+#include "tools/lab/least_squares.hpp"
 
 #include <Eigen/Dense>
 
 #include <algorithm>
 #include <cmath>
 
-namespace gf::diagnosis {
+namespace gf {
 namespace {
 
 double sum_of_squares(const std::vector<double>& r) {
@@ -78,4 +78,4 @@ FitResult least_squares(const FitProblem& f) {
   return out;
 }
 
-}  // namespace gf::diagnosis
+}  // namespace gf

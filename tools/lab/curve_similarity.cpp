@@ -1,11 +1,11 @@
-// similarity.cpp: interpolation, the similarity map, seed means and grid interpolation.
-#include "tools/diagnosis/similarity.hpp"
+// curve_similarity.cpp: interpolation, the similarity map, seed means and grid interpolation.
+#include "tools/lab/curve_similarity.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-namespace gf::diagnosis {
+namespace gf {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -78,7 +78,7 @@ LabCurve seed_mean(const std::vector<LabCurve>& seeds) {
   return weighted_mean(curves, std::vector<double>(seeds.size(), 1.0 / static_cast<double>(seeds.size())));
 }
 
-double seed_spread(const std::vector<LabCurve>& seeds) {
+double seed_stress_spread(const std::vector<LabCurve>& seeds) {
   if (seeds.size() < 2) return 0.0;
   const LabCurve mean = seed_mean(seeds);
   double sum = 0.0;
@@ -113,4 +113,4 @@ double curve_rmse(const LabCurve& model, const LabCurve& measured, size_t* rows)
   return n ? std::sqrt(sum / static_cast<double>(n)) : 0.0;
 }
 
-}  // namespace gf::diagnosis
+}  // namespace gf

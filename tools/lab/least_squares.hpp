@@ -1,5 +1,5 @@
-// least_squares.hpp: bounded Levenberg-Marquardt for the diagnosis' fits (a few parameters,
-// thousands of residuals from curves). Forward-difference Jacobian; the damped normal
+// least_squares.hpp: bounded Levenberg-Marquardt for the curve fits of diagnosis and calibration
+// (a few parameters, thousands of residuals from curves). Forward-difference Jacobian; the damped normal
 // equations (J^T J + lambda diag(J^T J)) dx = -J^T r; a step is kept only if it lowers the sum
 // of squares; parameters are clamped to their bounds after every step. Deterministic: no
 // randomness, no threads. (No Gauss-Newton covariance: residuals along a curve are strongly
@@ -9,7 +9,7 @@
 #include <functional>
 #include <vector>
 
-namespace gf::diagnosis {
+namespace gf {
 
 struct FitProblem {
   std::vector<double> start, lower, upper, step;  // step: forward-difference step per parameter
@@ -26,4 +26,4 @@ struct FitResult {
 
 FitResult least_squares(const FitProblem& problem);
 
-}  // namespace gf::diagnosis
+}  // namespace gf

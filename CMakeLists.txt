@@ -191,7 +191,8 @@ target_link_libraries(grainfrac_diagnosis PUBLIC grainfrac_calibration grainfrac
   PRIVATE grainfrac_jobs Eigen3::Eigen tomlplusplus::tomlplusplus)
 grainfrac_precompile(grainfrac_engine)
 grainfrac_skip_precompiled(tools/calibration/calibration_cache.cpp tools/calibration/calibration_targets.cpp
-  tools/calibration/measured_data.cpp tests/test_diagnosis.cpp tests/test_joint_planes.cpp)
+  tools/calibration/measured_data.cpp tests/test_calibration.cpp tests/test_curve_target.cpp tests/test_diagnosis.cpp
+  tests/test_joint_planes.cpp)
 
 file(GLOB GRAINFRAC_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tools/commands/*.cpp)
 add_executable(grainfrac ${CMAKE_SOURCE_DIR}/tools/grainfrac_main.cpp ${GRAINFRAC_COMMAND_SOURCES})

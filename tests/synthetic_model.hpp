@@ -71,4 +71,13 @@ inline LabCurve noisy(LabCurve c, double sd, uint64_t seed) {
   return c;
 }
 
+// The targets of `exact`'s curve with noise of noise_of_peak x its peak (draw `draw`), the fit
+// chosen with the settings' tolerances.
+inline CalibrationTargets noisy_curve_targets(const MacroProperties& exact, double noise_of_peak,
+                                              uint64_t draw, const CalibrationSettings& s) {
+  CalibrationTargets t = curve_targets({noisy(exact.curve, noise_of_peak * exact.peak, draw)}, exact.poisson);
+  choose_fit(t, s.young_tolerance, s.peak_tolerance);
+  return t;
+}
+
 }  // namespace gf::test

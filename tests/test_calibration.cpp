@@ -5,6 +5,7 @@
 
 #include "scratch.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "synthetic_model.hpp"
@@ -199,17 +200,29 @@ TEST_CASE("simulator: on a curve with 2 % noise the whole-curve target recovers 
   const MacroProperties exact = model(truth, 1);
   CalibrationSettings s;
   s.max_evaluations = 14;
+  // the largest relative error of modulus, stiffness ratio and strength
+  const auto worst_error = [](const CalibrationResult& r) {
+    return std::max({std::abs(r.params.contact_modulus / 530e6 - 1.0),
+                     std::abs(r.params.contact_stiffness_ratio / 1.6 - 1.0),
+                     std::abs(r.params.tensile_strength / 9.0e6 - 1.0)});
+  };
+  double whole_sum = 0.0, features_sum = 0.0;
   for (uint64_t draw = 1; draw <= 3; ++draw) {
     INFO("noise draw " << draw);
-    CalibrationTargets t = curve_targets({noisy(exact.curve, 0.02 * exact.peak, draw)}, exact.poisson);
-    choose_fit(t, 0.01, 0.01);
+    CalibrationTargets t = noisy_curve_targets(exact, 0.02, draw, s);
     INFO(t.fit_reason);
     REQUIRE(t.fit == CalibrationFit::WholeCurve);
-    const CalibrationResult r = calibrate(model, paper_table3(), t, s);
-    INFO(r.explanation);
-    REQUIRE(r.status == CalibrationStatus::Converged);
-    check_recovered_simulator_truth(r);  // the noise-free case's tolerances: the noise costs nothing
+    const CalibrationResult whole = calibrate(model, paper_table3(), t, s);
+    INFO(whole.explanation);
+    REQUIRE(whole.status == CalibrationStatus::Converged);
+    // Seen (2026-12-18): worst errors 0.8, 1.2, 1.0 % (the modulus); the bound is twice the largest.
+    CHECK(worst_error(whole) < 0.025);
+    whole_sum += worst_error(whole);
+    t.fit = CalibrationFit::Features;
+    features_sum += worst_error(calibrate(model, paper_table3(), t, s));
   }
+  // E and peak read off the noisy curves: worst errors 3.6, 7.2, 2.1 % (seen 2026-12-18)
+  CHECK(whole_sum < 0.5 * features_sum);
 }
 
 // ---- targets files and the command line ----
@@ -221,6 +234,7 @@ TEST_CASE("simulator: on a curve with 2 % noise the whole-curve target recovers 
 #include <fstream>
 
 #include "tools/calibration/calibration_targets.hpp"
+#include "tools/calibration/curve_target.hpp"
 #include "tools/calibration/measured_data.hpp"
 
 TEST_CASE("calibration targets: TOML, JSON and a measured data set give the same targets",
@@ -268,6 +282,46 @@ TEST_CASE("calibration targets: a data set of curves alone gives E and nu and pe
   CHECK(*t.poisson == Approx(0.25).epsilon(1e-6));
   CHECK(t.peak == Approx(16e6).epsilon(1e-6));
   CHECK(t.source.find("a (curve)") != std::string::npos);
+  std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("calibration targets: the whole curve needs a readable curve for every fitted test",
+          "[unit][calibration]") {
+  const auto dir = gf::test::scratch_root() / "grainfrac_test_targets_mixed";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  std::ofstream a(dir / "a.csv");
+  a << "axial_strain,axial_stress_mpa\n";
+  for (int k = 0; k <= 12; ++k) a << 0.005 * k << ',' << 2.5 * k << '\n';  // a line to 30 MPa
+  a << "0.07,20\n";
+  a.close();
+  // a rise of 3 rows: 10 is the only one between 20 and 50 % of the peak, no modulus to read
+  std::ofstream(dir / "short.csv") << "axial_strain,axial_stress_mpa\n0,0\n0.01,10\n0.02,30\n0.03,20\n";
+  const std::string test = "kind = \"ucs\"\nplaten_speed_m_s = 1e-3\ntemperature_c = 20\n";
+  const std::string specimen = "[test.specimen]\nshape = \"cylinder\"\nheight_mm = 20\ndiameter_mm = 10\n";
+  const std::string summary = "[test.summary]\nmodulus_mpa = 500\npeak_mpa = 30\n";
+  const auto data_set = [&](const std::string& second) {
+    std::ofstream(dir / "dataset.toml")
+        << "[dataset]\nname = \"mixed\"\n[[test]]\nid = \"a\"\ncurve = \"a.csv\"\n"
+        << test << specimen << "[[test]]\nid = \"b\"\n"
+        << second << test << specimen << summary;
+    return read_calibration_targets(dir);
+  };
+  CalibrationTargets summary_only = data_set("");
+  CHECK(summary_only.curves.empty());
+  CHECK(summary_only.no_whole_curve == "test 'b' has no curve (a summary only)");
+  CalibrationTargets forced = summary_only;
+  choose_fit(summary_only, 0.01, 0.01);
+  CHECK(summary_only.fit == CalibrationFit::Features);
+  CHECK(summary_only.fit_reason == "test 'b' has no curve (a summary only)");
+  forced.fit = CalibrationFit::WholeCurve;
+  CHECK_THROWS_WITH(choose_fit(forced, 0.01, 0.01), Catch::Contains("test 'b' has no curve"));
+  CalibrationTargets short_curve = data_set("curve = \"short.csv\"\n");
+  REQUIRE(short_curve.curves.size() == 2);
+  CHECK(!short_curve.curves[1].readable);
+  short_curve.fit = CalibrationFit::WholeCurve;
+  CHECK_THROWS_WITH(choose_fit(short_curve, 0.01, 0.01),
+                    Catch::Contains("test 'b': its curve has no modulus and peak to match"));
   std::filesystem::remove_all(dir);
 }
 

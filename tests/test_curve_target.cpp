@@ -15,8 +15,8 @@ using namespace gf::test;
 
 namespace {
 
-// A curve of peak P and 20-50 % modulus about E: a parabola to the peak at eps_p = 2 P / E
-// (initial slope E), then a linear fall to 20 % of the peak at 1.4 eps_p.
+// A curve of peak P: a parabola to the peak at eps_p = 2 P / E (initial slope E, 20-50 %
+// modulus about 0.8 E), then a linear fall to 20 % of the peak at 1.4 eps_p.
 LabCurve parabolic_curve(double E, double P, int rows = 300) {
   LabCurve c;
   const double eps_p = 2.0 * P / E;
@@ -75,8 +75,7 @@ TEST_CASE("calibration on noisy curves: the whole curve finds the strength the p
   // (about 130 rows at the top) estimates the strength to ~0.2 %, the modulus to ~0.5 %.
   for (uint64_t draw = 1; draw <= 5; ++draw) {
     INFO("noise draw " << draw);
-    CalibrationTargets t = curve_targets({noisy(exact.curve, 0.02 * exact.peak, draw)}, exact.poisson);
-    choose_fit(t, s.young_tolerance, s.peak_tolerance);
+    CalibrationTargets t = noisy_curve_targets(exact, 0.02, draw, s);
     INFO(t.fit_reason);
     REQUIRE(t.fit == CalibrationFit::WholeCurve);
     CHECK(t.fit_reason.find("the whole curve is the better target") != std::string::npos);

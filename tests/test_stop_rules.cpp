@@ -109,3 +109,22 @@ TEST_CASE("grainfrac run warns and stores null when the fit window holds too few
   CHECK(j.at("results").at("young_modulus_Pa").is_null());
   CHECK(j.at("results").at("fit_status") == "failed");
 }
+
+TEST_CASE("grainfrac run warns when E rests on few history rows and says which interval gives enough",
+          "[cli][reliability]") {
+  // 300 steps between rows leave 4 rows in the 20-50 % window of this lattice (11 at the
+  // default 100): E is given, with a warning that names the interval for 20 rows.
+  const fs::path dir = test::scratch_root() / "stop_rules" / "cli_few_fit_rows";
+  fs::remove_all(dir);
+  const fs::path scene =
+      test::write_file(dir / "tiny.toml", test::tiny_lattice_scene("history_every_steps = 300\n"));
+  const test::ProcessResult r =
+      test::run_grainfrac({"-t", "1", "run", scene.string(), "-o", (dir / "out").string()}, dir / "log.txt");
+  INFO(r.output);
+  CHECK(r.exit_code == 0);
+  CHECK_THAT(r.output, Catch::Contains("warning: tiny-lattice (seed 1): E and nu from only 4 history rows"));
+  CHECK_THAT(r.output, Catch::Contains("history_every_steps = 300; about 60 would give 20 rows"));
+  const nlohmann::json j = nlohmann::json::parse(test::file_text(dir / "out" / "summary.json"));
+  CHECK(j.at("results").at("fit_status") == "ok");
+  CHECK(j.at("results").at("fit_points") == 4);
+}

@@ -12,6 +12,9 @@
 #include <cstdio>
 #include <cstring>
 #include <limits>
+#include <optional>
+#include <stdexcept>
+#include <string>
 
 namespace gf {
 namespace {
@@ -82,7 +85,8 @@ class Search {
     it.simulated = model_(it.params, s_.seed);
     it.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const TargetMisfit misfit = target_misfit(it.simulated, t_);
-    pt.valid = misfit.valid;
+    pt.valid = misfit.valid && std::isfinite(misfit.young) && std::isfinite(misfit.poisson) &&
+               std::isfinite(misfit.peak);
     if (pt.valid) {
       pt.r = Vec(misfit.young, misfit.poisson, misfit.peak);
       it.young_error = std::expm1(misfit.young);
@@ -280,6 +284,9 @@ std::string encoded(const MacroProperties& m) {
 MacroProperties decoded(const std::string& bytes) {
   std::vector<double> v(bytes.size() / sizeof(double));
   std::memcpy(v.data(), bytes.data(), v.size() * sizeof(double));
+  if (bytes.size() % sizeof(double) != 0 || v.size() < 4 || !(v[3] >= 0.0) || v[3] != std::floor(v[3]) ||
+      4.0 + 2.0 * v[3] != static_cast<double>(v.size()))
+    throw std::runtime_error("calibration: a seed-spread run's result is not E, nu, peak and a curve");
   MacroProperties m{v[0], v[1], v[2], {}};
   const auto rows = static_cast<std::ptrdiff_t>(v[3]);
   m.curve.strain.assign(v.begin() + 4, v.begin() + 4 + rows);
@@ -325,6 +332,25 @@ void apply_micro_parameters(const MicroParameters& p, Materials& m) {
   m.wall.modulus = p.platen_modulus;
 }
 
+const char* to_string(CalibrationFit f) {
+  switch (f) {
+    case CalibrationFit::Automatic:
+      return "auto";
+    case CalibrationFit::Features:
+      return "features";
+    case CalibrationFit::WholeCurve:
+      return "whole_curve";
+  }
+  return "unknown";
+}
+
+std::optional<CalibrationFit> calibration_fit_named(const std::string& name) {
+  for (const CalibrationFit f :
+       {CalibrationFit::Automatic, CalibrationFit::Features, CalibrationFit::WholeCurve})
+    if (name == to_string(f)) return f;
+  return std::nullopt;
+}
+
 const char* to_string(CalibrationStatus s) {
   switch (s) {
     case CalibrationStatus::Converged:
@@ -346,7 +372,10 @@ CalibrationResult calibrate(const MacroModel& model, const MicroParameters& star
     out.explanation = why;
     return out;
   }
-  Search(model, start, targets, settings, out).run();
+  CalibrationTargets chosen = targets;
+  if (chosen.fit == CalibrationFit::Automatic)
+    choose_fit(chosen, settings.young_tolerance, settings.peak_tolerance);
+  Search(model, start, chosen, settings, out).run();
   return out;
 }
 

@@ -66,12 +66,15 @@ using MacroModel = std::function<MacroProperties(const MicroParameters&, uint64_
 // What the search matches: E and peak (with nu), or the whole measured curve (with nu) by the
 // similarity factors of curve_target.hpp; Automatic is decided by choose_fit before a search.
 enum class CalibrationFit { Automatic, Features, WholeCurve };
-const char* to_string(CalibrationFit f);
+const char* to_string(CalibrationFit f);  // auto, features, whole_curve (the --fit names)
+std::optional<CalibrationFit> calibration_fit_named(const std::string& name);
 
 struct MeasuredCurveTarget {
   std::string id;
   LabCurve curve;                    // stress in Pa
   bool has_summary = false;          // the test also gives its E and peak
+  bool readable = false;             // a modulus and a peak can be read off it (curve_features.hpp)
+  bool noise_known = false;          // enough rows for the noise estimate
   double noise = 0.0;                // Pa per row (curve_features.hpp)
   double peak_uncertainty = 0.0;     // relative: the bias of the largest noisy row (curve_target.hpp)
   double modulus_uncertainty = 0.0;  // relative: standard error of the 20-50 % slope / E
@@ -83,10 +86,10 @@ struct CalibrationTargets {
   double peak = 0.0;                  // Pa
   std::string source;                 // where the targets came from
   std::vector<std::string> warnings;  // values whose size suggests a unit mistake (file: key: why)
-  CalibrationFit fit = CalibrationFit::Features;
-  std::string fit_reason;                   // why this fit (choose_fit)
-  std::vector<MeasuredCurveTarget> curves;  // every fitted test's curve, or empty
-  std::string no_whole_curve;               // why `curves` is empty ("test 'a' has no curve")
+  CalibrationFit fit = CalibrationFit::Automatic;  // choose_fit (curve_target.hpp) decides
+  std::string fit_reason;                          // why this fit (choose_fit)
+  std::vector<MeasuredCurveTarget> curves;         // every fitted test's curve, or empty
+  std::string no_whole_curve;                      // why `curves` is empty ("test 'a' has no curve")
 };
 
 struct CalibrationIteration {

@@ -13,6 +13,21 @@ namespace {
 // Raise when the way a run is made or recorded changes, so that older cache entries are misses.
 constexpr int kRunProcedure = 2;  // 2: the run's curve is kept (the whole-curve target)
 
+// A column of doubles as JSON, non-finite ones too (ResultCache::number), and back; a column
+// that is not an array throws nlohmann::json::type_error.
+nlohmann::json numbers(const std::vector<double>& column) {
+  nlohmann::json j = nlohmann::json::array();
+  for (const double x : column) j.push_back(ResultCache::number(x));
+  return j;
+}
+
+std::vector<double> numbers_of(const nlohmann::json& j) {
+  if (!j.is_array()) throw nlohmann::json::type_error::create(302, "expected an array of numbers", &j);
+  std::vector<double> column;
+  for (const nlohmann::json& x : j) column.push_back(ResultCache::number_of(x));
+  return column;
+}
+
 }  // namespace
 
 std::string calibration_run_key(const SceneDescription& model_scene, const MicroParameters& p,
@@ -36,10 +51,7 @@ MacroModel cached_model(MacroModel model, const SceneDescription& model_scene,
       m = {ResultCache::number_of(j.at("young_modulus_Pa")),
            ResultCache::number_of(j.at("poisson_ratio")),
            ResultCache::number_of(j.at("peak_stress_Pa")),
-           {j.at("axial_strain").get<std::vector<double>>(),
-            j.at("axial_stress_Pa").get<std::vector<double>>(),
-            {},
-            {}}};
+           {numbers_of(j.at("axial_strain")), numbers_of(j.at("axial_stress_Pa")), {}, {}}};
       if (m.curve.strain.size() != m.curve.stress.size())
         throw nlohmann::json::other_error::create(501, "curve columns of different lengths", &j);
     });
@@ -53,8 +65,8 @@ MacroModel cached_model(MacroModel model, const SceneDescription& model_scene,
     cache->store(key, {{"young_modulus_Pa", ResultCache::number(m.young)},
                        {"poisson_ratio", ResultCache::number(m.poisson)},
                        {"peak_stress_Pa", ResultCache::number(m.peak)},
-                       {"axial_strain", m.curve.strain},
-                       {"axial_stress_Pa", m.curve.stress},
+                       {"axial_strain", numbers(m.curve.strain)},
+                       {"axial_stress_Pa", numbers(m.curve.stress)},
                        {"wall_s", wall_s}});
     ++counts->simulated;
     return m;

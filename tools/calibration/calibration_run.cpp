@@ -33,7 +33,7 @@ nlohmann::json macro_json(const MacroProperties& m) {
 }
 
 // The errors the search minimised (with the whole curve: E and peak over those of the best match)
-// and, with the whole curve, its RMSE and the errors against the E and peak read off the curves.
+// and, with the whole curve, its RMSE and the errors against the targets' E and peak.
 nlohmann::json errors_json(const MacroProperties& m, const CalibrationTargets& t) {
   const TargetMisfit r = target_misfit(m, t);
   if (!r.valid)
@@ -42,8 +42,8 @@ nlohmann::json errors_json(const MacroProperties& m, const CalibrationTargets& t
   j["poisson_absolute"] = t.poisson ? nlohmann::json(r.poisson) : nlohmann::json(nullptr);
   if (t.fit == CalibrationFit::WholeCurve) {
     j["curve_rmse_Pa"] = r.curve.rmse;
-    j["young_relative_to_curve_features"] = m.young / t.young - 1.0;
-    j["peak_relative_to_curve_features"] = m.peak / t.peak - 1.0;
+    j["young_relative_to_targets"] = m.young / t.young - 1.0;  // read off the curves or the summaries
+    j["peak_relative_to_targets"] = m.peak / t.peak - 1.0;
   }
   return j;
 }

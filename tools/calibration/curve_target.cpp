@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <limits>
 #include <stdexcept>
 
 #include "tools/lab/curve_similarity.hpp"
@@ -13,7 +15,8 @@ namespace {
 
 struct Rows {
   std::vector<double> strain, stress;
-  double peak = 0.0, strain_at_peak = 0.0;
+  double peak = 0.0;
+  double span = 0.0;  // strain from the first row to the peak: the scale of the toe offset
 };
 
 // The top of a measured curve (header): pre-peak rows from 20 % of the peak, the peak, and the
@@ -24,7 +27,7 @@ Rows top_rows(const LabCurve& c) {
   const size_t peak =
       static_cast<size_t>(std::max_element(c.stress.begin(), c.stress.end()) - c.stress.begin());
   out.peak = c.stress[peak];
-  out.strain_at_peak = c.strain[peak];
+  out.span = c.strain[peak] - c.strain.front();
   for (size_t k = 0; k < c.stress.size(); ++k) {
     if (k > peak && c.stress[k] < 0.8 * out.peak) break;
     if (k < peak && c.stress[k] < 0.2 * out.peak) continue;
@@ -44,30 +47,21 @@ double scaled_stress(const LabCurve& sim, double a, double s, double strain) {
 
 }  // namespace
 
-const char* to_string(CalibrationFit f) {
-  switch (f) {
-    case CalibrationFit::Automatic:
-      return "automatic";
-    case CalibrationFit::Features:
-      return "features";
-    case CalibrationFit::WholeCurve:
-      return "whole_curve";
-  }
-  return "unknown";
-}
-
 MeasuredCurveTarget curve_target(std::string id, LabCurve curve) {
   MeasuredCurveTarget t;
   t.id = std::move(id);
   const CurveFeatures f = curve_features(curve);
+  t.readable = f.valid && f.peak > 0.0 && f.modulus > 0.0 && f.strain_at_peak > curve.strain.front();
   const CurveSmoothing smooth = smooth_curve(curve);
   t.noise = smooth.noise;
-  if (f.valid && f.peak > 0.0 && f.modulus > 0.0) {
-    // the largest of k rows within 2 noise of the smoothed top: E max of k normals ~ sqrt(2 ln k)
+  t.noise_known = smooth.estimated;
+  if (t.readable && t.noise_known) {
+    // the largest of the rows within 2 noise of the smoothed top (header)
     const double top = *std::max_element(smooth.smoothed.begin(), smooth.smoothed.end());
-    const auto k = static_cast<double>(std::count_if(smooth.smoothed.begin(), smooth.smoothed.end(),
-                                                     [&](double x) { return x >= top - 2.0 * t.noise; }));
-    t.peak_uncertainty = t.noise * std::max(1.0, std::sqrt(2.0 * std::log(std::max(k, 1.0)))) / f.peak;
+    const auto rows_at_top = static_cast<double>(std::count_if(
+        smooth.smoothed.begin(), smooth.smoothed.end(), [&](double x) { return x >= top - 2.0 * t.noise; }));
+    t.peak_uncertainty =
+        t.noise * std::max(1.0, std::sqrt(2.0 * std::log(std::max(rows_at_top, 1.0)))) / f.peak;
     // the 20-50 % window of the elastic fit (elastic_fit.hpp), pre-peak
     double n = 0.0, sum = 0.0, sum2 = 0.0;
     for (size_t k = 0; k <= f.peak_row; ++k)
@@ -77,7 +71,8 @@ MeasuredCurveTarget curve_target(std::string id, LabCurve curve) {
         sum2 += curve.strain[k] * curve.strain[k];
       }
     const double sxx = sum2 - sum * sum / std::max(n, 1.0);
-    t.modulus_uncertainty = sxx > 0.0 ? t.noise / std::sqrt(sxx) / f.modulus : 0.0;
+    t.modulus_uncertainty =
+        sxx > 0.0 ? t.noise / std::sqrt(sxx) / f.modulus : std::numeric_limits<double>::infinity();
   }
   t.curve = std::move(curve);
   return t;
@@ -88,12 +83,13 @@ CurveMatch match_curve(const LabCurve& sim, const std::vector<MeasuredCurveTarge
   std::vector<Rows> rows;
   for (const auto& m : measured) rows.push_back(top_rows(m.curve));
   const CurveFeatures fs = curve_features(sim);
-  if (sim.strain.size() < 2 || !fs.valid || !(fs.peak > 0.0) || measured.empty()) return out;
+  if (sim.strain.size() < 2 || !fs.valid || !(fs.peak > 0.0) || !(fs.modulus > 0.0) || measured.empty())
+    return out;
   // start: the ratios of the features, the offsets 0
   std::vector<double> a0, s0;
-  for (const auto& m : measured) {
-    const CurveFeatures f = curve_features(m.curve);
-    if (!f.valid) return out;
+  for (size_t t = 0; t < measured.size(); ++t) {
+    if (!measured[t].readable || rows[t].span <= 0.0) return out;
+    const CurveFeatures f = curve_features(measured[t].curve);
     a0.push_back(f.modulus / fs.modulus);
     s0.push_back(f.peak / fs.peak);
   }
@@ -109,9 +105,9 @@ CurveMatch match_curve(const LabCurve& sim, const std::vector<MeasuredCurveTarge
   f.step = {1e-6, 1e-6};
   for (const Rows& r : rows) {
     f.start.push_back(0.0);
-    f.lower.push_back(-0.25 * r.strain_at_peak);
-    f.upper.push_back(0.25 * r.strain_at_peak);
-    f.step.push_back(1e-6 * r.strain_at_peak);
+    f.lower.push_back(-0.25 * r.span);
+    f.upper.push_back(0.25 * r.span);
+    f.step.push_back(1e-6 * r.span);
   }
   f.residuals = [&](const std::vector<double>& x, std::vector<double>& res) {
     res.clear();
@@ -124,9 +120,10 @@ CurveMatch match_curve(const LabCurve& sim, const std::vector<MeasuredCurveTarge
     }
   };
   const FitResult r = least_squares(f);
-  out.valid = true;
   out.modulus_factor = std::exp(r.x[0]);
   out.strength_factor = std::exp(r.x[1]);
+  out.valid = std::isfinite(out.modulus_factor) && std::isfinite(out.strength_factor) &&
+              out.modulus_factor > 0.0 && out.strength_factor > 0.0 && std::isfinite(r.cost);
   out.strain_offsets.assign(r.x.begin() + 2, r.x.end());
   out.rmse = std::sqrt(r.cost);
   return out;
@@ -138,8 +135,8 @@ TargetMisfit target_misfit(const MacroProperties& m, const CalibrationTargets& t
         m.peak > 0.0))
     return out;
   out.poisson = t.poisson ? m.poisson - *t.poisson : 0.0;
-  if (t.fit != CalibrationFit::WholeCurve) {
-    out.valid = true;
+  if (t.fit != CalibrationFit::WholeCurve) {  // Features (Automatic is resolved before a search)
+    out.valid = std::isfinite(out.poisson);
     out.young = std::log(m.young / t.young);
     out.peak = std::log(m.peak / t.peak);
     return out;
@@ -157,6 +154,11 @@ void choose_fit(CalibrationTargets& t, double young_tolerance, double peak_toler
       throw std::invalid_argument("--fit whole_curve: " + (t.no_whole_curve.empty()
                                                                ? std::string("the targets have no curves")
                                                                : t.no_whole_curve));
+    for (const auto& c : t.curves)
+      if (!c.readable)
+        throw std::invalid_argument("--fit whole_curve: test '" + c.id +
+                                    "': its curve has no modulus and peak to match (fewer than 3 rows "
+                                    "between 20 % and 50 % of the peak before it, or no rise to the peak)");
     t.fit_reason = "asked for (--fit whole_curve)";
     return;
   }
@@ -164,16 +166,22 @@ void choose_fit(CalibrationTargets& t, double young_tolerance, double peak_toler
     t.fit_reason = "asked for (--fit features)";
     return;
   }
-  t.fit = CalibrationFit::Features;
+  t.fit = CalibrationFit::Features;  // unless the noise says otherwise, below
   if (t.curves.empty()) {
     t.fit_reason = t.no_whole_curve.empty() ? "the targets are numbers" : t.no_whole_curve;
     return;
   }
-  for (const auto& c : t.curves)
+  for (const auto& c : t.curves) {
     if (c.has_summary) {
       t.fit_reason = "test '" + c.id + "' gives its own E and peak ([test.summary])";
       return;
     }
+    if (!c.noise_known) {
+      t.fit_reason = "test '" + c.id + "': too few rows (" + std::to_string(c.curve.strain.size()) +
+                     ") to estimate its noise: E and peak as read off the curves";
+      return;
+    }
+  }
   const MeasuredCurveTarget* worst = &t.curves.front();
   double worst_ratio = -1.0;
   for (const auto& c : t.curves) {
@@ -184,18 +192,20 @@ void choose_fit(CalibrationTargets& t, double young_tolerance, double peak_toler
       worst = &c;
     }
   }
-  char buf[400];
-  std::snprintf(buf, sizeof buf,
-                "test '%s': noise %.3g MPa per row, so the peak read off it is uncertain by %.2f %% and its "
-                "modulus by %.2f %% "
-                "(tolerances %.2f %% and %.2f %%)",
-                worst->id.c_str(), worst->noise * 1e-6, 100.0 * worst->peak_uncertainty,
-                100.0 * worst->modulus_uncertainty, 100.0 * peak_tolerance, 100.0 * young_tolerance);
+  char figures[300];
+  std::snprintf(
+      figures, sizeof figures,
+      ": noise %.3g MPa per row, so the peak read off it is uncertain by %.2f %% and its modulus by "
+      "%.2f %% (tolerances %.2f %% and %.2f %%)",
+      worst->noise * 1e-6, 100.0 * worst->peak_uncertainty, 100.0 * worst->modulus_uncertainty,
+      100.0 * peak_tolerance, 100.0 * young_tolerance);
+  t.fit_reason = "test '" + worst->id + "'" + figures;
   if (worst_ratio > 1.0) {
     t.fit = CalibrationFit::WholeCurve;
-    t.fit_reason = std::string(buf) + ": the whole curve is the better target";
+    t.fit_reason += ": the whole curve is the better target";
   } else {
-    t.fit_reason = std::string(buf) + ": E and peak are known within the tolerances";
+    t.fit = CalibrationFit::Features;
+    t.fit_reason += ": E and peak are known within the tolerances";
   }
 }
 

@@ -10,20 +10,24 @@
 // peak on (the elastic fit's lower bound, below which seating governs), the peak, and the rows
 // after it down to 80 % of it. Each test weighs the same however many rows it has. Where the
 // scaled simulated curve ends before a measured row it carries its last stress there.
-// |ln a|, |ln s| <= ln 10 about the ratios of the features; |eps0_t| <= 0.25 x the strain at peak.
+// |ln a|, |ln s| <= ln 10 about the ratios of the features; |eps0_t| <= 0.25 x the strain from the
+// curve's first row to its peak (a curve that does not rise to its peak has no match).
 // The calibration then takes r = (-ln a, nu - nu_t, -ln s) as its residuals: the moduli and
 // strengths that make the simulated curve the best match need no more scaling.
 //
 // Which target is better (CalibrationFit::Automatic): a target read off a curve is known only as
 // well as the curve's noise lets it be read. The peak is the largest of the noisy rows at the top
-// and so biased upwards: by about sigma_n sqrt(2 ln k) for k rows within 2 sigma_n of the top
-// of the smoothed curve (the expected largest of k standard normals; at least sigma_n), over P;
-// the modulus is uncertain by the standard error of the 20-50 % least-squares slope,
-// sigma_n / sqrt(sum (eps_i - mean eps)^2) / E (sigma_n: curve_features.hpp). When either, for any fitted
-// curve, exceeds the calibration's tolerance on it, matching that number to the tolerance matches noise, and
-// the whole curve (hundreds of rows, no maximum taken) is the better target; otherwise E and peak are known
-// to within the tolerances and are matched as they are (the lab's own numbers, the PFC practice). A test with
-// a summary, or without a curve, keeps the features.
+// and so biased upwards: by sigma_n sqrt(2 ln k) for k rows within 2 sigma_n of the top of the
+// smoothed curve, at least sigma_n, over P. That is the large-k form of the expected largest of
+// k standard normals and above it at small k (2.8 against 2.2 at k = 47): a conservative bias.
+// The modulus is uncertain by the standard error of the 20-50 % least-squares slope,
+// sigma_n / sqrt(sum (eps_i - mean eps)^2) / E (sigma_n: curve_features.hpp); the shift of that
+// window with a peak read high, which biases E too, is not counted. When either, for any fitted
+// curve, exceeds the calibration's tolerance on it, matching that number to the tolerance
+// matches noise, and the whole curve (hundreds of rows, no maximum taken) is the better target;
+// otherwise E and peak are known to within the tolerances and are matched as they are (the
+// lab's own numbers, the PFC practice). A test with a summary, a test without a curve, a curve
+// too short for the noise estimate and a targets file keep E and peak.
 #pragma once
 #include <string>
 #include <vector>
@@ -56,7 +60,8 @@ struct TargetMisfit {
 TargetMisfit target_misfit(const MacroProperties& simulated, const CalibrationTargets& t);
 
 // Decides targets.fit when it is Automatic (header) and writes the reason; a WholeCurve request
-// without a curve for every fitted test throws std::invalid_argument naming the test.
+// without a readable curve for every fitted test throws std::invalid_argument naming the test.
+// calibrate() and run_staged_calibration() call it for targets still Automatic.
 void choose_fit(CalibrationTargets& targets, double young_tolerance, double peak_tolerance);
 
 }  // namespace gf

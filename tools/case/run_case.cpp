@@ -2,7 +2,9 @@
 // with checkpoints, measurement, files, commit.
 #include "tools/case/run_case.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <optional>
 #include <span>
@@ -26,6 +28,11 @@ namespace {
 
 using WallClock = std::chrono::steady_clock;
 constexpr int kProfileSlices = 24;  // about one mean ball diameter each at the paper's size
+// Fewer history rows in the elastic fit's window than kFewFitRows make E depend on where the
+// rows fall (the half-size paper grain at 5.7e-2 m/s: 5 rows at history_every_steps = 100,
+// 49 at 10, E 520.7 against 507.5 MPa and the peak 14.96 against 15.09 MPa); a warning
+// suggests the interval that gives kWantedFitRows.
+constexpr size_t kFewFitRows = 10, kWantedFitRows = 20;
 double seconds_since(WallClock::time_point t) {
   return std::chrono::duration<double>(WallClock::now() - t).count();
 }
@@ -233,10 +240,22 @@ CaseResult run_case(const SceneDescription& scene, const RunCaseOptions& o) {
   const CompressionResult& r = p.test.result;
   const std::vector<Vec3> balls = p.world.particles.position;
   CaseResult c{measure(scene, p.specimen, p.world, r, balls), out.target()};
-  if (!c.summary.results.elastic.valid())
+  const ElasticFit& fit = c.summary.results.elastic;
+  if (!fit.valid())
     std::fprintf(stderr, "grainfrac: warning: %s (seed %llu): no Young's modulus or Poisson's ratio: %s\n",
                  scene.name.c_str(), static_cast<unsigned long long>(scene.packing.seed),
-                 c.summary.results.elastic.failure.c_str());
+                 fit.failure.c_str());
+  else if (fit.points < kFewFitRows)
+    std::fprintf(
+        stderr,
+        "grainfrac: warning: %s (seed %llu): E and nu from only %zu history rows between 20 and 50 %% "
+        "of the peak; the peak and the post-peak stop are read at history rows too. [output] "
+        "history_every_steps = %llu; about %llu would give %zu rows\n",
+        scene.name.c_str(), static_cast<unsigned long long>(scene.packing.seed), fit.points,
+        static_cast<unsigned long long>(scene.output.history_every),
+        static_cast<unsigned long long>(
+            std::max<uint64_t>(1, scene.output.history_every * fit.points / kWantedFitRows)),
+        kWantedFitRows);
   write_case_files(out.staging(), scene, p.world, r, p.peak ? &*p.peak : nullptr, balls, p.start_profile,
                    c.summary);
   c.summary.wall_time = {.genesis = p.genesis_s, .test = p.test_s, .total = p.genesis_s + p.test_s};

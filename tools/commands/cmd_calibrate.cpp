@@ -1,8 +1,10 @@
 // cmd_calibrate.cpp: `grainfrac calibrate TARGETS [--scene SCENE] [--fit auto|features|whole_curve]`:
 // search the micro-parameters that reproduce measured E, nu and peak strength, or the whole
-// measured curves (tools/calibration/curve_target.hpp says which is chosen when, and why)
-// (tools/calibration/calibration_run.hpp), print every
-// run, and write calibration.json and calibrated.toml (a scene `grainfrac run` takes directly).
+// measured curves (tools/calibration/calibration_run.hpp; which target is chosen when, and why:
+// tools/calibration/curve_target.hpp), print every run, and write calibration.json and
+// calibrated.toml (a scene `grainfrac run` takes directly). With the whole curve, the E and peak
+// errors printed are those of the best match (what the search drives to its tolerances), and
+// the last lines add the errors against the E and peak read off the curves.
 // Exit codes: 0 converged, 1 not converged within the run limits, 2 bad input or a target the
 // model cannot reach (the explanation names the reachable range). Every model run is kept in
 // OUT/cache as it finishes (tools/calibration/calibration_cache.hpp): the same calibration rerun
@@ -14,6 +16,7 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <utility>
 
 #include "scenes/mesh_level_set.hpp"
 #include "scenes/scene_file.hpp"
@@ -43,8 +46,18 @@ void print_iteration(const CalibrationIteration& it) {
       100.0 * it.young_error, it.simulated.poisson, it.poisson_error, it.simulated.peak * 1e-6,
       100.0 * it.peak_error, it.wall_s);
   if (it.curve_rmse > 0.0)
-    std::printf("     whole-curve match: stress RMSE %.3f MPa\n", it.curve_rmse * 1e-6);
+    std::printf(
+        "     whole-curve match: stress RMSE %.3f MPa (the errors of E and peak: against the best match)\n",
+        it.curve_rmse * 1e-6);
   std::fflush(stdout);
+}
+
+// The relative errors of E and peak the search drives to its tolerances: against the targets, or
+// with the whole curve against the best match (NaN when there is none).
+std::pair<double, double> matched_errors(const MacroProperties& m, const CalibrationTargets& t) {
+  const TargetMisfit r = target_misfit(m, t);
+  if (!r.valid) return {std::nan(""), std::nan("")};
+  return {std::expm1(r.young), std::expm1(r.peak)};
 }
 
 int calibrate_command(CalibrateOptions o) {
@@ -52,8 +65,7 @@ int calibrate_command(CalibrateOptions o) {
   SceneDescription scene;
   try {
     targets = read_calibration_targets(o.targets);
-    if (o.fit != "auto")
-      targets.fit = o.fit == "features" ? CalibrationFit::Features : CalibrationFit::WholeCurve;
+    targets.fit = *calibration_fit_named(o.fit);  // the option's check allows only the names
     choose_fit(targets, o.staged.young_tolerance, o.staged.peak_tolerance);
     scene = o.scene.empty() ? paper_intact_scene() : load_scene_file(o.scene);
   } catch (const DataError& e) {
@@ -124,30 +136,36 @@ int calibrate_command(CalibrateOptions o) {
         "bond strengths %.3f / %.3f MPa (paper Tab. 3: 424, 424, 1.175, 11.2 / 11.2)\n",
         p.contact_modulus * 1e-6, p.bond_modulus * 1e-6, p.contact_stiffness_ratio, p.tensile_strength * 1e-6,
         p.cohesion * 1e-6);
+    const bool whole_curve = targets.fit == CalibrationFit::WholeCurve;
+    const auto [young_error, peak_error] = matched_errors(c.simulated, targets);
     std::printf(
         "full specimen, search packing: E = %.2f MPa (%+.2f %%), nu = %.4f, peak = %.3f MPa (%+.2f %%)%s\n",
-        c.simulated.young * 1e-6, 100.0 * (c.simulated.young / targets.young - 1.0), c.simulated.poisson,
-        c.simulated.peak * 1e-6, 100.0 * (c.simulated.peak / targets.peak - 1.0),
-        targets.fit == CalibrationFit::WholeCurve ? " against the E and peak read off the curves" : "");
-    if (targets.fit == CalibrationFit::WholeCurve) {
-      const TargetMisfit m = target_misfit(c.simulated, targets);
-      std::printf(
-          "whole-curve match: stress RMSE %.3f MPa; E %+.2f %% and peak %+.2f %% from the best match\n",
-          m.curve.rmse * 1e-6, 100.0 * std::expm1(m.young), 100.0 * std::expm1(m.peak));
-    }
+        c.simulated.young * 1e-6, 100.0 * young_error, c.simulated.poisson, c.simulated.peak * 1e-6,
+        100.0 * peak_error, whole_curve ? " against the best whole-curve match" : "");
     const auto print_spread = [&](const char* what, const SeedSpread& sp) {
+      const auto [mean_young_error, mean_peak_error] = matched_errors(sp.mean, targets);
       std::printf(
           "%s (%zu seeds, pinned packings): E = %.2f +- %.2f MPa (%+.2f %%), nu = %.4f +- %.4f, "
-          "peak = %.3f +- %.3f MPa (%+.2f %%)\n",
-          what, sp.runs.size(), sp.mean.young * 1e-6, sp.sd.young * 1e-6,
-          100.0 * (sp.mean.young / targets.young - 1.0), sp.mean.poisson, sp.sd.poisson, sp.mean.peak * 1e-6,
-          sp.sd.peak * 1e-6, 100.0 * (sp.mean.peak / targets.peak - 1.0));
+          "peak = %.3f +- %.3f MPa (%+.2f %%)%s\n",
+          what, sp.runs.size(), sp.mean.young * 1e-6, sp.sd.young * 1e-6, 100.0 * mean_young_error,
+          sp.mean.poisson, sp.sd.poisson, sp.mean.peak * 1e-6, sp.sd.peak * 1e-6, 100.0 * mean_peak_error,
+          whole_curve ? " (the mean curve against its best match)" : "");
     };
     if (c.mean_corrected) print_spread("seed spread before the mean correction", c.spread_before_correction);
     if (!c.spread.runs.empty())
       print_spread(c.mean_corrected ? "seed spread after the mean correction" : "seed spread", c.spread);
     if (!c.spread.runs.empty())
       std::printf("seed mean %s the tolerances\n", c.mean_within_tolerance ? "meets" : "misses");
+    if (whole_curve) {
+      const MacroProperties& at = c.spread.runs.empty() ? c.simulated : c.spread.mean;
+      const TargetMisfit m = target_misfit(at, targets);
+      std::printf(
+          "against the targets E = %.2f MPa and peak = %.3f MPa (%s): E %+.2f %%, peak %+.2f %%; whole-curve "
+          "stress RMSE %.3f MPa\n",
+          targets.young * 1e-6, targets.peak * 1e-6, c.spread.runs.empty() ? "search packing" : "seed mean",
+          100.0 * (at.young / targets.young - 1.0), 100.0 * (at.peak / targets.peak - 1.0),
+          m.curve.rmse * 1e-6);
+    }
   }
   std::printf("wall time %.1f s -> %s\n", c.wall_s, dir.string().c_str());
   return rc;

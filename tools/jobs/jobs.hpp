@@ -4,7 +4,8 @@
 // A job is a function of its index 0..N-1 that either runs (returns ran), finds its work done
 // before (returns skipped) or throws (its message is recorded; the other jobs go on). Jobs
 // write their results to disk themselves (study cases), or leave a small result in `output`
-// (a few numbers: gather_job_results); nothing else travels between ranks.
+// (a few numbers, or a calibration run's curve: gather_job_results); nothing else travels
+// between ranks.
 //
 // In one process (built without MPI, or not launched by mpirun/srun) the jobs run in a oneTBB
 // arena, `slots` at a time (jobs_local.cpp). Under MPI (tools/jobs/mpi/ranks_mpi.cpp) rank 0

@@ -81,6 +81,7 @@ CurveSmoothing smooth_curve(const LabCurve& c) {
   const size_t n = c.strain.size();
   s.smoothed = c.stress;
   if (n < kWindow + 1) return s;
+  s.estimated = true;
   const size_t peak_row =
       static_cast<size_t>(std::max_element(c.stress.begin(), c.stress.end()) - c.stress.begin());
   double residual2 = 0.0, dof = 0.0;

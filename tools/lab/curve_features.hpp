@@ -59,6 +59,7 @@ CurveFeatures curve_features(const LabCurve& curve);
 struct CurveSmoothing {
   std::vector<double> smoothed;
   double noise = 0.0;
+  bool estimated = false;  // the curve has the rows for a noise estimate
 };
 CurveSmoothing smooth_curve(const LabCurve& curve);
 

@@ -325,6 +325,33 @@ TEST_CASE("calibration targets: the whole curve needs a readable curve for every
   std::filesystem::remove_all(dir);
 }
 
+TEST_CASE("calibration targets: tests of another specimen than the scene's grain are warned about",
+          "[unit][calibration]") {
+  const GrainSpec paper = paper_intact_scene().grain;  // solid hex prism, 11.4 x 5.7 mm
+  const CalibrationTargets tab2 =
+      read_calibration_targets(GRAINFRAC_SOURCE_DIR "/calibration/paper-tab2-dataset");
+  CHECK(specimen_mismatch_warning(tab2, paper).empty());
+  CHECK(
+      specimen_mismatch_warning(read_calibration_targets(GRAINFRAC_SOURCE_DIR "/calibration/paper_tab2.toml"),
+                                paper)
+          .empty());  // numbers: no specimen to compare
+  CalibrationTargets other = tab2;
+  other.specimens.push_back({"tall", "hex_prism", 22.8, 5.7, 0});
+  other.specimens.push_back({"cyl", "cylinder", 20.0, 10.0, 0});
+  other.specimens.push_back({"holed", "hex_prism", 11.4, 5.7, 7});
+  const std::string w = specimen_mismatch_warning(other, paper);
+  CHECK_THAT(w, Catch::StartsWith("test 'tall' (hex_prism, 22.8 x 5.7 mm) and 2 other fitted test(s) differ "
+                                  "from the scene's grain (hex_prism, 11.4 x 5.7 mm)"));
+  CHECK_THAT(w, Catch::Contains("grainfrac diagnose"));
+  GrainSpec cylinder = paper;
+  cylinder.shape = "cylinder";
+  cylinder.height = 20e-3;
+  cylinder.radius = 5e-3;
+  CalibrationTargets cylinders = tab2;
+  cylinders.specimens = {{"cyl", "cylinder", 20.05, 10.0, 0}};  // within 1 %
+  CHECK(specimen_mismatch_warning(cylinders, cylinder).empty());
+}
+
 TEST_CASE("calibration targets: bad files are rejected with file and key", "[unit][calibration]") {
   const auto dir = gf::test::scratch_root() / "grainfrac_test_targets";
   std::filesystem::create_directories(dir);

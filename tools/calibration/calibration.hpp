@@ -90,6 +90,13 @@ struct CalibrationTargets {
   std::string fit_reason;                          // why this fit (choose_fit)
   std::vector<MeasuredCurveTarget> curves;         // every fitted test's curve, or empty
   std::string no_whole_curve;                      // why `curves` is empty ("test 'a' has no curve")
+  // the fitted tests' specimens (measured data sets only), to compare with the scene's grain
+  struct Specimen {
+    std::string id, shape;                   // shape: "hex_prism" | "cylinder"
+    double height_mm = 0.0, width_mm = 0.0;  // width: the hexagon's side or the diameter
+    int holes = 0;
+  };
+  std::vector<Specimen> specimens;
 };
 
 struct CalibrationIteration {

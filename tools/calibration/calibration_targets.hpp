@@ -17,10 +17,18 @@
 #pragma once
 #include <filesystem>
 
+#include <string>
+
+#include "scenes/scene.hpp"
 #include "tools/calibration/calibration.hpp"
 
 namespace gf {
 
 CalibrationTargets read_calibration_targets(const std::filesystem::path& file_or_dataset);
+
+// A warning naming the first fitted test whose specimen is not the scene's grain (shape, height
+// and side or diameter within 1 %, the holes), and how many others differ; empty if none does
+// (or the targets come from a file of numbers).
+std::string specimen_mismatch_warning(const CalibrationTargets& targets, const GrainSpec& grain);
 
 }  // namespace gf

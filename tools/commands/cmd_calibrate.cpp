@@ -82,6 +82,8 @@ int calibrate_command(CalibrateOptions o) {
     if (!scene_fits_memory(scene, "grainfrac calibrate")) return kExitBadInput;
     if (const std::string w = perforation_warning(scene); !w.empty())
       std::cerr << "grainfrac calibrate: warning: " << w << '\n';
+    if (const std::string w = specimen_mismatch_warning(targets, scene.grain); !w.empty())
+      std::cerr << "grainfrac calibrate: warning: " << w << '\n';
   } catch (const MeshFileError& e) {
     std::cerr << "grainfrac calibrate: " << e.what() << '\n';
     return kExitBadInput;

@@ -11,8 +11,8 @@
 #              libFuzzer run per target in that build, then the [threads] cases under TSan
 #              with a libtbb built with TSan from Debian's source (fetched from deb.debian.org:
 #              CI needs the network there too); what each covers and why: there.
-# Budget (CI: 2 cores, clean clone, no ccache): the whole script under 30 min of wall time (17 min 45 s
-# measured on 2026-12-18 at 2f25767, README "Two commands"); the CPU per stage is in README "Reliability".
+# Budget (CI: 2 cores, clean clone, no ccache): the whole script under 30 min of wall time (17 min 7 s
+# measured on 2026-12-18 at b37ed82, README "Two commands"); the CPU per stage is in README "Reliability".
 # --quick: the release stage only (a developer's loop; CI runs every stage).
 set -euo pipefail
 cd "$(dirname "$0")/.."

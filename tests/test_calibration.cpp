@@ -318,7 +318,7 @@ TEST_CASE("calibration targets: the whole curve needs a readable curve for every
   CHECK_THROWS_WITH(choose_fit(forced, 0.01, 0.01), Catch::Contains("test 'b' has no curve"));
   CalibrationTargets short_curve = data_set("curve = \"short.csv\"\n");
   REQUIRE(short_curve.curves.size() == 2);
-  CHECK(!short_curve.curves[1].readable);
+  CHECK(!short_curve.curves[1].readable());
   short_curve.fit = CalibrationFit::WholeCurve;
   CHECK_THROWS_WITH(choose_fit(short_curve, 0.01, 0.01),
                     Catch::Contains("test 'b': its curve has no modulus and peak to match"));
@@ -336,9 +336,15 @@ TEST_CASE("calibration targets: tests of another specimen than the scene's grain
                                 paper)
           .empty());  // numbers: no specimen to compare
   CalibrationTargets other = tab2;
-  other.specimens.push_back({"tall", "hex_prism", 22.8, 5.7, 0});
-  other.specimens.push_back({"cyl", "cylinder", 20.0, 10.0, 0});
-  other.specimens.push_back({"holed", "hex_prism", 11.4, 5.7, 7});
+  const auto prism = [](double height_mm, double side_mm, int holes) {
+    return MeasuredSpecimen{"hex_prism", height_mm, side_mm, 0.0, holes, holes ? 0.8 : 0.0};
+  };
+  const auto cylinder_of = [](double height_mm, double diameter_mm) {
+    return MeasuredSpecimen{"cylinder", height_mm, 0.0, diameter_mm, 0, 0.0};
+  };
+  other.specimens.emplace_back("tall", prism(22.8, 5.7, 0));
+  other.specimens.emplace_back("cyl", cylinder_of(20.0, 10.0));
+  other.specimens.emplace_back("holed", prism(11.4, 5.7, 7));
   const std::string w = specimen_mismatch_warning(other, paper);
   CHECK_THAT(w, Catch::StartsWith("test 'tall' (hex_prism, 22.8 x 5.7 mm) and 2 other fitted test(s) differ "
                                   "from the scene's grain (hex_prism, 11.4 x 5.7 mm)"));
@@ -348,7 +354,7 @@ TEST_CASE("calibration targets: tests of another specimen than the scene's grain
   cylinder.height = 20e-3;
   cylinder.radius = 5e-3;
   CalibrationTargets cylinders = tab2;
-  cylinders.specimens = {{"cyl", "cylinder", 20.05, 10.0, 0}};  // within 1 %
+  cylinders.specimens = {{"cyl", cylinder_of(20.05, 10.0)}};  // within 1 %
   CHECK(specimen_mismatch_warning(cylinders, cylinder).empty());
 }
 

@@ -89,9 +89,9 @@ class Search {
                std::isfinite(misfit.peak);
     if (pt.valid) {
       pt.r = Vec(misfit.young, misfit.poisson, misfit.peak);
-      it.young_error = std::expm1(misfit.young);
+      it.young_error = misfit.young_error();
       it.poisson_error = misfit.poisson;
-      it.peak_error = std::expm1(misfit.peak);
+      it.peak_error = misfit.peak_error();
       it.curve_rmse = misfit.curve.rmse;
       for (int i = 0; i < 3; ++i)
         if (active_[i]) it.worst = std::max(it.worst, std::abs(pt.r[i]) / tol_[i]);

@@ -36,9 +36,11 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "ecs/materials.hpp"
+#include "tools/calibration/measured_data.hpp"
 #include "tools/lab/curve_features.hpp"
 
 namespace gf {
@@ -72,12 +74,17 @@ std::optional<CalibrationFit> calibration_fit_named(const std::string& name);
 struct MeasuredCurveTarget {
   std::string id;
   LabCurve curve;                    // stress in Pa
+  CurveFeatures features;            // read off it once (curve_features.hpp)
   bool has_summary = false;          // the test also gives its E and peak
-  bool readable = false;             // a modulus and a peak can be read off it (curve_features.hpp)
   bool noise_known = false;          // enough rows for the noise estimate
   double noise = 0.0;                // Pa per row (curve_features.hpp)
   double peak_uncertainty = 0.0;     // relative: the bias of the largest noisy row (curve_target.hpp)
   double modulus_uncertainty = 0.0;  // relative: standard error of the 20-50 % slope / E
+  // a modulus and a peak can be read off it, after a rise from its first row
+  bool readable() const {
+    return features.valid && features.peak > 0.0 && features.modulus > 0.0 &&
+           features.strain_at_peak > curve.strain.front();
+  }
 };
 
 struct CalibrationTargets {
@@ -90,13 +97,8 @@ struct CalibrationTargets {
   std::string fit_reason;                          // why this fit (choose_fit)
   std::vector<MeasuredCurveTarget> curves;         // every fitted test's curve, or empty
   std::string no_whole_curve;                      // why `curves` is empty ("test 'a' has no curve")
-  // the fitted tests' specimens (measured data sets only), to compare with the scene's grain
-  struct Specimen {
-    std::string id, shape;                   // shape: "hex_prism" | "cylinder"
-    double height_mm = 0.0, width_mm = 0.0;  // width: the hexagon's side or the diameter
-    int holes = 0;
-  };
-  std::vector<Specimen> specimens;
+  // the fitted tests' ids and specimens (measured data sets only), to compare with the scene's grain
+  std::vector<std::pair<std::string, MeasuredSpecimen>> specimens;
 };
 
 struct CalibrationIteration {

@@ -38,7 +38,7 @@ nlohmann::json errors_json(const MacroProperties& m, const CalibrationTargets& t
   const TargetMisfit r = target_misfit(m, t);
   if (!r.valid)
     return {{"young_relative", nullptr}, {"peak_relative", nullptr}, {"poisson_absolute", nullptr}};
-  nlohmann::json j = {{"young_relative", std::expm1(r.young)}, {"peak_relative", std::expm1(r.peak)}};
+  nlohmann::json j = {{"young_relative", r.young_error()}, {"peak_relative", r.peak_error()}};
   j["poisson_absolute"] = t.poisson ? nlohmann::json(r.poisson) : nlohmann::json(nullptr);
   if (t.fit == CalibrationFit::WholeCurve) {
     j["curve_rmse_Pa"] = r.curve.rmse;
@@ -67,8 +67,8 @@ double worst_over_tolerance(const MacroProperties& m, const CalibrationTargets& 
                             const StagedCalibrationOptions& o) {
   const TargetMisfit r = target_misfit(m, t);
   if (!r.valid) return std::numeric_limits<double>::infinity();
-  double worst = std::max(std::abs(std::expm1(r.young)) / o.young_tolerance,
-                          std::abs(std::expm1(r.peak)) / o.peak_tolerance);
+  double worst =
+      std::max(std::abs(r.young_error()) / o.young_tolerance, std::abs(r.peak_error()) / o.peak_tolerance);
   if (t.poisson) worst = std::max(worst, std::abs(r.poisson) / o.poisson_tolerance);
   return worst;
 }

@@ -92,9 +92,7 @@ CalibrationTargets from_dataset(const std::filesystem::path& path) {
       poisson += m.poisson;
     }
     ids += (ids.empty() ? "" : ", ") + t.id + (t.summary ? "" : " (curve)");
-    const MeasuredSpecimen& sp = t.specimen;
-    out.specimens.push_back(
-        {t.id, sp.shape, sp.height_mm, sp.shape == "cylinder" ? sp.diameter_mm : sp.side_mm, sp.holes});
+    out.specimens.emplace_back(t.id, t.specimen);
     if (!t.curve) {
       out.no_whole_curve = "test '" + t.id + "' has no curve (a summary only)";
       continue;
@@ -183,10 +181,11 @@ CalibrationTargets from_json(const std::filesystem::path& file) {
 }
 
 // "hex_prism, 11.4 x 5.7 mm, 7 holes": height x side or diameter
-std::string specimen_text(const std::string& shape, double height_mm, double width_mm, int holes) {
+std::string specimen_text(const MeasuredSpecimen& s) {
   std::ostringstream o;
-  o << shape << ", " << height_mm << " x " << width_mm << " mm";
-  if (holes > 0) o << ", " << holes << " holes";
+  o << s.shape << ", " << s.height_mm << " x " << (s.shape == "cylinder" ? s.diameter_mm : s.side_mm)
+    << " mm";
+  if (s.holes > 0) o << ", " << s.holes << " holes";
   return o.str();
 }
 
@@ -194,21 +193,26 @@ std::string specimen_text(const std::string& shape, double height_mm, double wid
 
 std::string specimen_mismatch_warning(const CalibrationTargets& t, const GrainSpec& g) {
   const bool prism = g.shape == "hex_prism", cylinder = g.shape == "cylinder";
-  const double width_mm = 1e3 * (cylinder ? 2.0 * g.radius : g.side);
-  const int holes = prism && g.perforated ? 7 : 0;
+  MeasuredSpecimen scene;  // the scene's grain in the data set's terms
+  scene.shape = g.shape;
+  scene.height_mm = 1e3 * g.height;
+  scene.side_mm = prism ? 1e3 * g.side : 0.0;
+  scene.diameter_mm = cylinder ? 2e3 * g.radius : 0.0;
+  scene.holes = prism && g.perforated ? 7 : 0;
   const auto close = [](double a, double b) { return std::abs(a - b) <= 0.01 * std::abs(b); };
-  std::vector<const CalibrationTargets::Specimen*> differ;
-  for (const auto& s : t.specimens)
-    if (!((prism || cylinder) && s.shape == g.shape && close(1e3 * g.height, s.height_mm) &&
-          close(width_mm, s.width_mm) && s.holes == holes))
-      differ.push_back(&s);
+  std::vector<const std::pair<std::string, MeasuredSpecimen>*> differ;
+  for (const auto& test : t.specimens) {
+    const MeasuredSpecimen& s = test.second;
+    if (!((prism || cylinder) && s.shape == g.shape && close(scene.height_mm, s.height_mm) &&
+          close(scene.side_mm, s.side_mm) && close(scene.diameter_mm, s.diameter_mm) &&
+          s.holes == scene.holes))
+      differ.push_back(&test);
+  }
   if (differ.empty()) return {};
-  const auto& first = *differ.front();
-  std::string w = "test '" + first.id + "' (" +
-                  specimen_text(first.shape, first.height_mm, first.width_mm, first.holes) + ")";
+  std::string w = "test '" + differ.front()->first + "' (" + specimen_text(differ.front()->second) + ")";
   if (differ.size() > 1) w += " and " + std::to_string(differ.size() - 1) + " other fitted test(s)";
   w += std::string(differ.size() > 1 ? " differ" : " differs") + " from the scene's grain (" +
-       (prism || cylinder ? specimen_text(g.shape, 1e3 * g.height, width_mm, holes) : g.shape) +
+       (prism || cylinder ? specimen_text(scene) : g.shape) +
        "): calibrate simulates the scene's grain for every test, and E and the peak depend on the "
        "specimen; give a scene of the tests' specimen, or use grainfrac diagnose, which simulates each "
        "test's own";

@@ -15,7 +15,6 @@ namespace {
 
 struct Rows {
   std::vector<double> strain, stress;
-  double peak = 0.0;
   double span = 0.0;  // strain from the first row to the peak: the scale of the toe offset
 };
 
@@ -26,11 +25,10 @@ Rows top_rows(const LabCurve& c) {
   if (c.stress.empty()) return out;
   const size_t peak =
       static_cast<size_t>(std::max_element(c.stress.begin(), c.stress.end()) - c.stress.begin());
-  out.peak = c.stress[peak];
   out.span = c.strain[peak] - c.strain.front();
   for (size_t k = 0; k < c.stress.size(); ++k) {
-    if (k > peak && c.stress[k] < 0.8 * out.peak) break;
-    if (k < peak && c.stress[k] < 0.2 * out.peak) continue;
+    if (k > peak && c.stress[k] < 0.8 * c.stress[peak]) break;
+    if (k < peak && c.stress[k] < 0.2 * c.stress[peak]) continue;
     out.strain.push_back(c.strain[k]);
     out.stress.push_back(c.stress[k]);
   }
@@ -50,31 +48,22 @@ double scaled_stress(const LabCurve& sim, double a, double s, double strain) {
 MeasuredCurveTarget curve_target(std::string id, LabCurve curve) {
   MeasuredCurveTarget t;
   t.id = std::move(id);
-  const CurveFeatures f = curve_features(curve);
-  t.readable = f.valid && f.peak > 0.0 && f.modulus > 0.0 && f.strain_at_peak > curve.strain.front();
+  t.features = curve_features(curve);
+  const CurveFeatures& f = t.features;
   const CurveSmoothing smooth = smooth_curve(curve);
   t.noise = smooth.noise;
   t.noise_known = smooth.estimated;
-  if (t.readable && t.noise_known) {
+  t.curve = std::move(curve);
+  if (t.readable() && t.noise_known) {
     // the largest of the rows within 2 noise of the smoothed top (header)
     const double top = *std::max_element(smooth.smoothed.begin(), smooth.smoothed.end());
     const auto rows_at_top = static_cast<double>(std::count_if(
         smooth.smoothed.begin(), smooth.smoothed.end(), [&](double x) { return x >= top - 2.0 * t.noise; }));
     t.peak_uncertainty =
         t.noise * std::max(1.0, std::sqrt(2.0 * std::log(std::max(rows_at_top, 1.0)))) / f.peak;
-    // the 20-50 % window of the elastic fit (elastic_fit.hpp), pre-peak
-    double n = 0.0, sum = 0.0, sum2 = 0.0;
-    for (size_t k = 0; k <= f.peak_row; ++k)
-      if (curve.stress[k] >= 0.2 * f.peak && curve.stress[k] <= 0.5 * f.peak) {
-        n += 1.0;
-        sum += curve.strain[k];
-        sum2 += curve.strain[k] * curve.strain[k];
-      }
-    const double sxx = sum2 - sum * sum / std::max(n, 1.0);
-    t.modulus_uncertainty =
-        sxx > 0.0 ? t.noise / std::sqrt(sxx) / f.modulus : std::numeric_limits<double>::infinity();
+    t.modulus_uncertainty = f.elastic_strain_spread > 0.0 ? t.noise / f.elastic_strain_spread / f.modulus
+                                                          : std::numeric_limits<double>::infinity();
   }
-  t.curve = std::move(curve);
   return t;
 }
 
@@ -88,10 +77,9 @@ CurveMatch match_curve(const LabCurve& sim, const std::vector<MeasuredCurveTarge
   // start: the ratios of the features, the offsets 0
   std::vector<double> a0, s0;
   for (size_t t = 0; t < measured.size(); ++t) {
-    if (!measured[t].readable || rows[t].span <= 0.0) return out;
-    const CurveFeatures f = curve_features(measured[t].curve);
-    a0.push_back(f.modulus / fs.modulus);
-    s0.push_back(f.peak / fs.peak);
+    if (!measured[t].readable() || rows[t].span <= 0.0) return out;
+    a0.push_back(measured[t].features.modulus / fs.modulus);
+    s0.push_back(measured[t].features.peak / fs.peak);
   }
   const auto median = [](std::vector<double> v) {
     std::sort(v.begin(), v.end());
@@ -155,7 +143,7 @@ void choose_fit(CalibrationTargets& t, double young_tolerance, double peak_toler
                                                                ? std::string("the targets have no curves")
                                                                : t.no_whole_curve));
     for (const auto& c : t.curves)
-      if (!c.readable)
+      if (!c.readable())
         throw std::invalid_argument("--fit whole_curve: test '" + c.id +
                                     "': its curve has no modulus and peak to match (fewer than 3 rows "
                                     "between 20 % and 50 % of the peak before it, or no rise to the peak)");

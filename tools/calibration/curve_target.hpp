@@ -29,6 +29,7 @@
 // lab's own numbers, the PFC practice). A test with a summary, a test without a curve, a curve
 // too short for the noise estimate and a targets file keep E and peak.
 #pragma once
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -55,7 +56,9 @@ MeasuredCurveTarget curve_target(std::string id, LabCurve curve);
 struct TargetMisfit {
   bool valid = false;
   double young = 0.0, poisson = 0.0, peak = 0.0;
-  CurveMatch curve;  // the whole-curve match (fit == WholeCurve)
+  CurveMatch curve;                                         // the whole-curve match (fit == WholeCurve)
+  double young_error() const { return std::expm1(young); }  // E/E_t - 1 (whole curve: 1/a - 1)
+  double peak_error() const { return std::expm1(peak); }    // P/P_t - 1 (whole curve: 1/s - 1)
 };
 TargetMisfit target_misfit(const MacroProperties& simulated, const CalibrationTargets& t);
 

@@ -57,7 +57,7 @@ void print_iteration(const CalibrationIteration& it) {
 std::pair<double, double> matched_errors(const MacroProperties& m, const CalibrationTargets& t) {
   const TargetMisfit r = target_misfit(m, t);
   if (!r.valid) return {std::nan(""), std::nan("")};
-  return {std::expm1(r.young), std::expm1(r.peak)};
+  return {r.young_error(), r.peak_error()};
 }
 
 int calibrate_command(CalibrateOptions o) {
@@ -187,7 +187,8 @@ Runner add_calibrate_command(CLI::App& app) {
   cmd->add_option("--fit", o->fit,
                   "target: E, nu and peak (features), the whole measured curves (whole_curve), or auto: "
                   "the whole curves where their noise leaves E or the peak less certain than its tolerance")
-      ->check(CLI::IsMember({"auto", "features", "whole_curve"}))
+      ->check(CLI::IsMember({to_string(CalibrationFit::Automatic), to_string(CalibrationFit::Features),
+                             to_string(CalibrationFit::WholeCurve)}))
       ->capture_default_str();
   cmd->add_option("-o,--out", o->out, "output folder")->capture_default_str();
   cmd->add_option("--small-scale", o->staged.small_scale,

@@ -57,6 +57,7 @@ CurveFeatures curve_features(const LabCurve& c) {
   f.valid = fit.points >= 3 && fit.young > 0.0 && f.strain_at_peak > 0.0;
   if (!f.valid) return f;
   f.modulus = fit.young;
+  f.elastic_strain_spread = fit.strain_spread;
   if (!c.lateral.empty()) {
     f.poisson = fit.poisson;
     f.lateral_at_peak = c.lateral[f.peak_row];

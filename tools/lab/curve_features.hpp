@@ -36,8 +36,9 @@ struct LabCurve {
 };
 
 struct CurveFeatures {
-  bool valid = false;    // the elastic window holds >= 3 rows
-  double modulus = 0.0;  // Pa
+  bool valid = false;                  // the elastic window holds >= 3 rows
+  double modulus = 0.0;                // Pa
+  double elastic_strain_spread = 0.0;  // of the 20-50 % window (elastic_fit.hpp strain_spread)
   std::optional<double> poisson;
   double peak = 0.0;  // Pa
   double strain_at_peak = 0.0;

@@ -9,7 +9,8 @@ namespace {
 
 struct Line {
   double slope = 0.0, intercept = 0.0, r2 = 0.0;
-};  // y = slope x + intercept
+  double x_spread = 0.0;  // sqrt(sum (x - mean x)^2)
+};                        // y = slope x + intercept
 
 Line least_squares(const std::vector<double>& x, const std::vector<double>& y) {
   const double n = static_cast<double>(x.size());
@@ -24,6 +25,7 @@ Line least_squares(const std::vector<double>& x, const std::vector<double>& y) {
   const double vx = sxx - sx * sx / n, vy = syy - sy * sy / n, cxy = sxy - sx * sy / n;
   Line l;
   if (vx <= 0.0) return l;
+  l.x_spread = std::sqrt(vx);
   l.slope = cxy / vx;
   l.intercept = (sy - l.slope * sx) / n;
   l.r2 = vy > 0.0 ? cxy * cxy / (vx * vy) : 1.0;
@@ -63,6 +65,7 @@ ElasticFit fit_elastic(const std::vector<HistoryRow>& history, double lo, double
   }
   fit.young = e.slope;
   fit.r2 = e.r2;
+  fit.strain_spread = e.x_spread;
   if (e.slope != 0.0) fit.strain_intercept = -e.intercept / e.slope;
   fit.poisson = least_squares(ea, el).slope;  // eps_l expansion positive, eps_a compression positive
   fit.young_gauge = least_squares(eg, s).slope;

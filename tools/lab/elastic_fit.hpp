@@ -19,6 +19,8 @@ struct ElasticFit {
   double poisson = 0.0;
   double r2 = 0.0;                // coefficient of determination of the stress fit
   double strain_intercept = 0.0;  // axial strain where the fitted stress line is zero (the toe)
+  double strain_spread = 0.0;     // sqrt(sum (eps - mean eps)^2) over the window: E's standard
+                                  // error is the stress noise over it
   double young_gauge = 0.0, poisson_gauge = 0.0;  // against the gauge strain
   size_t points = 0;
   std::string failure;  // why there is no fit ("" if there is one)
